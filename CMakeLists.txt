@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+# VTK's config needs the C language enabled as well as C++.
+project(raystep VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Everything the project builds lands in build/bin so scripts and tests find it in one place.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(RAYSTEP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RAYSTEP_BUILD_INSPECTOR "Build raystep-inspect (needs VTK 9)" ON)
+option(RAYSTEP_WITH_EMBREE "Build the Embree accelerator when Embree 3 is found" ON)
+option(RAYSTEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(RAYSTEP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(engine)
+add_subdirectory(cli)
+if(RAYSTEP_BUILD_INSPECTOR)
+  add_subdirectory(inspector)
+endif()
+if(RAYSTEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

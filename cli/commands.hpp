@@ -1,0 +1,19 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <functional>
+
+namespace raystep::cli {
+
+// Each command adds its subcommand and returns what runs it (returning the exit code).
+std::function<int()> add_render_command(CLI::App& app);
+
+// Exit codes: 0 success, 2 bad input (scene, files, options), 130 interrupted, 1 anything else.
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+// Set by SIGINT; long loops poll it.
+bool interrupted();
+const std::atomic<bool>* interrupt_flag();
+
+}  // namespace raystep::cli

@@ -1,0 +1,81 @@
+#include "common_options.hpp"
+
+#include <iostream>
+
+#include "core/error.hpp"
+#include "scene/limits.hpp"
+#include "scene/scene_json.hpp"
+
+namespace raystep::cli {
+
+void add_common_options(CLI::App& app, CommonOptions& o) {
+  app.add_option("scene", o.scene_path, "Scene file (JSON, docs/scene-format.md)")->required();
+  app.add_option("--stage", o.stage, "Features on, in lesson order")
+      ->check(CLI::IsMember({"primary", "frames", "reflection", "refraction", "shading", "shadows",
+                             "hierarchies"}))
+      ->capture_default_str();
+  app.add_option("--width", o.width, "Image width in pixels (default: the scene's)")
+      ->check(CLI::Range(1, limits::kMaxImageSide));
+  app.add_option("--height", o.height, "Image height in pixels (default: the scene's)")
+      ->check(CLI::Range(1, limits::kMaxImageSide));
+  app.add_option("--depth", o.depth, "Recursion depth: rays of this generation return Ia")
+      ->check(CLI::Range(1, limits::kMaxDepth))
+      ->capture_default_str();
+  app.add_option("--transparency", o.transparency,
+                 "Transparency model: simple (Kr, Kt of the triangle) or refraction (Fresnel)")
+      ->check(CLI::IsMember({"simple", "refraction"}))
+      ->capture_default_str();
+  app.add_flag("--no-shadows{true},--shadows{false}", o.no_shadows,
+               "Shadow feelers off or on (on by default from stage shadows)");
+  app.add_flag("--aa", o.aa, "Anti-aliasing: four rays per pixel at (i+-0.25, j+-0.25)");
+  app.add_option("--threads", o.threads, "Threads (default: all cores)")->check(CLI::Range(0, 1024));
+  app.add_option("--accel", o.accel, "Accelerator: auto, brute, spheres, bvh, embree")
+      ->check(CLI::IsMember({"auto", "brute", "spheres", "bvh", "embree"}))
+      ->capture_default_str();
+  app.add_option("--texture-filter", o.texture_filter, "nearest (the original's) or mipmap")
+      ->check(CLI::IsMember({"nearest", "mipmap"}))
+      ->capture_default_str();
+  app.add_option("--sphere-order", o.sphere_order,
+                 "Sphere tree child order: original (as stored) or nearest-first")
+      ->check(CLI::IsMember({"original", "nearest-first"}))
+      ->capture_default_str();
+  app.add_option("--screen-distance", o.screen_distance, "Camera-to-screen distance h")
+      ->check(CLI::PositiveNumber);
+  add_move_options(app, o.moves);
+}
+
+RenderOptions to_render_options(const CommonOptions& o) {
+  RenderOptions r;
+  r.stage = *parse_stage(o.stage);
+  r.depth = o.depth;
+  r.transparency = o.transparency == "simple" ? TransparencyModel::simple : TransparencyModel::refraction;
+  r.shadows = !o.no_shadows;
+  r.antialias = o.aa;
+  r.threads = o.threads;
+  r.texture_filter = o.texture_filter == "nearest" ? TextureFilter::nearest : TextureFilter::mipmap;
+  r.sphere_tree_nearest_first = o.sphere_order == "nearest-first";
+  if (o.accel == "brute") r.accel = AccelKind::brute;
+  else if (o.accel == "spheres") r.accel = AccelKind::spheres;
+  else if (o.accel == "bvh") r.accel = AccelKind::bvh;
+  else if (o.accel == "embree") r.accel = AccelKind::embree;
+  else r.accel = AccelKind::automatic;
+  return r;
+}
+
+SceneDescription load_and_move(const CommonOptions& o) {
+  std::vector<std::string> warnings;
+  SceneDescription d = load_scene_description(o.scene_path, &warnings);
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  if (o.width > 0) d.camera.width = o.width;
+  if (o.height > 0) d.camera.height = o.height;
+  if (int64_t{d.camera.width} * d.camera.height > limits::kMaxImagePixels) {
+    throw InputError("command line", "--width/--height",
+                     "at most " + std::to_string(limits::kMaxImagePixels) + " pixels",
+                     std::to_string(int64_t{d.camera.width} * d.camera.height));
+  }
+  if (o.screen_distance > 0) d.camera.screen_distance = o.screen_distance;
+  apply_moves(o.moves, d);
+  return d;
+}
+
+}  // namespace raystep::cli

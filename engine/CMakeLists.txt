@@ -1,0 +1,36 @@
+# The engine: one static library, raystep::engine, one folder per idea (docs/architecture.md).
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(assimp REQUIRED)
+find_package(TBB REQUIRED)
+
+set(folders core scene geometry optics shading shadows accel render trace)
+set(sources)
+foreach(folder ${folders})
+  file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  list(APPEND sources ${folder_sources})
+endforeach()
+
+set(embree_found OFF)
+if(RAYSTEP_WITH_EMBREE)
+  find_package(embree 3 QUIET)
+  if(embree_FOUND)
+    set(embree_found ON)
+  endif()
+endif()
+if(NOT embree_found)
+  list(FILTER sources EXCLUDE REGEX "accel/embree_accelerator\\.cpp$")
+endif()
+
+add_library(raystep_engine STATIC ${sources})
+add_library(raystep::engine ALIAS raystep_engine)
+target_include_directories(raystep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raystep_engine
+  PUBLIC glm::glm
+  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json assimp::assimp TBB::tbb)
+if(embree_found)
+  target_link_libraries(raystep_engine PRIVATE embree)
+  target_compile_definitions(raystep_engine PRIVATE RAYSTEP_HAVE_EMBREE=1)
+endif()
+message(STATUS "raystep: Embree accelerator ${embree_found}")

@@ -1,0 +1,31 @@
+#pragma once
+// Runs the chosen ray-triangle test for one ray against many triangles, doing each test's
+// per-ray set-up once (the shear of the watertight test, for example).
+#include "accel/accelerator.hpp"
+#include "geometry/triangle_frame.hpp"
+#include "geometry/triangle_watertight.hpp"
+#include "geometry/triangle_world.hpp"
+
+namespace raystep {
+
+class TriangleTester {
+ public:
+  TriangleTester(const RayQuery& query, TriangleTest test)
+      : query_(query), test_(test), sheared_(query.ray) {}
+
+  std::optional<TriangleHit> operator()(const Vec3& a, const Vec3& b, const Vec3& c) const {
+    switch (test_) {
+      case TriangleTest::world: return intersect_triangle_world(query_.ray, a, b, c);
+      case TriangleTest::frame: return intersect_triangle_frame(query_.frame, a, b, c);
+      case TriangleTest::watertight: return intersect_triangle_watertight(sheared_, a, b, c);
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const RayQuery& query_;
+  TriangleTest test_;
+  ShearedRay sheared_;
+};
+
+}  // namespace raystep

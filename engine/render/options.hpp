@@ -1,0 +1,22 @@
+#pragma once
+// Everything a render can be asked to do besides the scene (the original's options, SPEC 8).
+#include "accel/accel_kind.hpp"
+#include "optics/transparency.hpp"
+#include "render/stage.hpp"
+#include "shading/texture.hpp"
+
+namespace raystep {
+
+struct RenderOptions {
+  Stage stage = Stage::shadows;
+  int depth = 5;          // recursion depth: a ray of generation `depth` returns Ia (SPEC 2)
+  TransparencyModel transparency = TransparencyModel::refraction;
+  bool shadows = true;    // shadow feelers (from stage shadows on)
+  bool antialias = false; // four rays per pixel at (i +- 0.25, j +- 0.25)
+  TextureFilter texture_filter = TextureFilter::mipmap;
+  AccelKind accel = AccelKind::automatic;
+  bool sphere_tree_nearest_first = true;  // lesson 7: visit children nearest first (improvement)
+  int threads = 0;        // 0: all cores
+};
+
+}  // namespace raystep

@@ -1,0 +1,331 @@
+#include "render/tracer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "accel/triangle_tester.hpp"
+#include "optics/fresnel.hpp"
+#include "optics/reflect.hpp"
+#include "optics/refract.hpp"
+#include "shading/lights.hpp"
+#include "shading/surface_normal.hpp"
+#include "shading/whitted.hpp"
+
+namespace raystep {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Lesson 3, the offset rule: a new ray starts a little off the surface, on the side it leaves
+// into, instead of skipping "near" hits (which would also skip real hits in thin gaps). The
+// distance grows with the coordinates, because the rounding error of a hit point does.
+double offset_distance(const Vec3& p) {
+  const double size = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return Tracer::kOffsetScale * (1.0 + size);
+}
+
+// How many texture-coordinate units one world unit spans on this triangle (for footprints).
+double uv_per_length(const Scene& scene, uint32_t tri) {
+  const auto& t = scene.triangles[tri];
+  const Vec2 a = scene.vertices[t.v[0]].uv, b = scene.vertices[t.v[1]].uv, c = scene.vertices[t.v[2]].uv;
+  const double uv_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  const double area = glm::length(scene.face_normal(tri));
+  return area > 0.0 ? std::sqrt(uv_area / area) : 0.0;
+}
+}  // namespace
+
+const char* ray_kind_name(RayKind k) {
+  switch (k) {
+    case RayKind::primary: return "primary";
+    case RayKind::reflected: return "reflected";
+    case RayKind::refracted: return "refracted";
+    case RayKind::shadow: return "shadow";
+  }
+  return "";
+}
+
+RayCounts& RayCounts::operator+=(const RayCounts& o) {
+  for (size_t i = 0; i < by_kind.size(); ++i) by_kind[i] += o.by_kind[i];
+  traversal.nodes += o.traversal.nodes;
+  traversal.triangles += o.traversal.triangles;
+  return *this;
+}
+
+Tracer::Tracer(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
+               const TextureSampler& textures)
+    : scene_(scene),
+      accel_(accel),
+      options_(options),
+      textures_(textures),
+      test_(options.stage == Stage::primary ? TriangleTest::world : TriangleTest::frame),
+      pixel_angle_(scene.camera.screen_width / scene.camera.width / scene.camera.screen_distance) {}
+
+Color Tracer::pixel(int x, int y, RayCounts& counts, RayObserver* observer) const {
+  if (!options_.antialias) return sample(x + 0.5, y + 0.5, counts, observer);
+  // SPEC 2: four rays through (i +- 0.25, j +- 0.25) of the pixel, averaged.
+  Color sum(0.0);
+  for (double dy : {-0.25, 0.25})
+    for (double dx : {-0.25, 0.25}) sum += sample(x + 0.5 + dx, y + 0.5 + dy, counts, observer);
+  return sum * 0.25;
+}
+
+Color Tracer::sample(double px, double py, RayCounts& counts, RayObserver* observer) const {
+  const Ray r = scene_.camera.ray_through(px, py);
+  RayState s;
+  s.frame = Frame::from_ray(r.origin, r.direction);  // M(0): world -> the primary ray's frame
+  s.pixel = {px, py};
+  Context ctx{counts, observer};
+  return trace(s, ctx);
+}
+
+Tracer::RayState Tracer::child(const RayState& parent, RayKind kind, const Vec3& origin_in_frame,
+                               const Vec3& direction_in_frame, const MediumStack& media,
+                               double t) const {
+  RayState c;
+  c.kind = kind;
+  c.generation = parent.generation + 1;
+  // Lesson 2: L(i+1) is built in the current frame; M(i+1) = L(i+1) M(i). No inversion.
+  c.frame = Frame::from_ray(origin_in_frame, direction_in_frame) * parent.frame;
+  c.media = media;
+  c.distance = parent.distance + t;
+  c.pixel = parent.pixel;
+  return c;
+}
+
+Color Tracer::trace(const RayState& ray, Context& ctx) const {
+  // The world ray is read off the frame: its origin and its third row (lesson 2).
+  const Ray world{ray.frame.world_origin(), glm::normalize(ray.frame.world_direction())};
+  int id = -1;
+  if (ctx.observer) {
+    id = ctx.observer->begin_ray({ray.kind, ray.parent, ray.generation, world, ray.frame,
+                                  kInfinity, ray.pixel});
+  }
+  RayResult result;
+  auto finish = [&](const Color& c) {
+    result.color = c;
+    if (ctx.observer) ctx.observer->end_ray(id, result);
+    return c;
+  };
+
+  // Step 1: at the depth limit, the "average brightness": the ambient light Ia.
+  if (ray.generation >= options_.depth) {
+    result.depth_limit = true;
+    return finish(scene_.ambient);
+  }
+  ++ctx.counts.by_kind[static_cast<size_t>(ray.kind)];
+
+  // Step 2: the nearest hit.
+  const RayQuery query{world, ray.frame, kInfinity};
+  std::optional<Hit> hit = accel_.nearest(query, ctx.counts.traversal, ctx.observer);
+  const Object* medium = ray.media.empty() ? nullptr : &scene_.objects[ray.media.top()];
+  const double delta = medium ? medium->attenuation : 0.0;
+  if (!hit) {
+    // A ray that leaves through an open mesh travels forever through its medium.
+    result.attenuation = delta > 0.0 ? 0.0 : 1.0;
+    return finish(scene_.background * result.attenuation);
+  }
+  // Every accelerator finds the triangle; the stage's own test gives the distance and the
+  // barycentric coordinates, so the image does not depend on which accelerator searched.
+  const Triangle& tri = scene_.triangles[hit->triangle];
+  {
+    const TriangleTester test(query, test_);
+    if (auto h = test(scene_.vertex(hit->triangle, 0), scene_.vertex(hit->triangle, 1),
+                      scene_.vertex(hit->triangle, 2))) {
+      hit->t = h->t;
+      hit->u = h->u;
+      hit->v = h->v;
+    }
+  }
+  result.hit = true;
+
+  const Material& m = scene_.materials[tri.material];
+  const Object& object = scene_.objects[tri.object];
+  const double t = hit->t;
+  const Vec3 point = world.at(t);
+  const Vec3 outward = glm::normalize(scene_.face_normal(hit->triangle));
+  const bool front = glm::dot(world.direction, outward) < 0.0;
+  const Vec3 facing = front ? outward : -outward;  // geometric normal on the incident side
+  const bool smooth = at_least(options_.stage, Stage::shading) && m.smooth;
+  Vec3 normal = smooth ? interpolated_normal(scene_, hit->triangle, hit->u, hit->v) : outward;
+  if (!front) normal = -normal;
+
+  // The surface colour C: the material's, or its texture's from stage shading on.
+  Color c = m.color;
+  SurfaceRecord surface;
+  if (at_least(options_.stage, Stage::shading) && m.texture >= 0) {
+    surface.uv = interpolated_uv(scene_, hit->triangle, hit->u, hit->v);
+    const double cos_view = std::max(0.05, std::abs(glm::dot(world.direction, outward)));
+    const double footprint = pixel_angle_ * (ray.distance + t) / cos_view *
+                             uv_per_length(scene_, hit->triangle);
+    c = textures_.sample(m.texture, surface.uv, footprint);
+    if (textures_.filter() == TextureFilter::nearest) surface.texel = textures_.nearest_texel(m.texture, surface.uv);
+  }
+
+  // The media on either side (lesson 4).
+  const MediumStack beyond = front ? ray.media.entering(tri.object) : ray.media.leaving(tri.object);
+  const double n1 = front ? (medium ? medium->refraction_index : 1.0) : object.refraction_index;
+  const double n2 = beyond.empty() ? 1.0 : scene_.objects[beyond.top()].refraction_index;
+
+  if (ctx.observer) {
+    surface.t = t;
+    surface.point = point;
+    surface.triangle = hit->triangle;
+    surface.object = tri.object;
+    surface.material = tri.material;
+    surface.u = hit->u;
+    surface.v = hit->v;
+    surface.geometric_normal = outward;
+    surface.shading_normal = normal;
+    surface.front_face = front;
+    surface.color = c;
+    surface.index_incident = n1;
+    surface.index_beyond = n2;
+    ctx.observer->surface(id, surface);
+  }
+
+  // Lessons 1 and 2: the unlit colour of the surface.
+  if (!at_least(options_.stage, Stage::reflection)) {
+    result.local = c;
+    return finish(c);
+  }
+
+  // From here on everything is computed in this ray's frame: the hit is at (0, 0, t) and the
+  // incident direction is +Z.
+  result.attenuation = std::exp(-delta * t);
+  const Vec3 hit_in_frame{0.0, 0.0, t};
+  const Vec3 n_frame = ray.frame.apply_vector(normal);
+  const Vec3 facing_frame = ray.frame.apply_vector(facing);
+  const double lift = offset_distance(point);
+
+  // Steps 3 and 4: which secondary rays, with which weights.
+  SecondaryRays sec;
+  if (options_.stage == Stage::reflection) {
+    sec.kr = m.kr;  // lesson 3 knows only mirrors: the triangle's own Kr
+    sec.reflected = reflect_in_frame(n_frame);
+  } else {
+    sec = secondary_rays_in_frame(options_.transparency, m, n_frame, n1, n2);
+  }
+  if (ctx.observer) {
+    ctx.observer->secondary(id, {sec.part, sec.kr, sec.kt, sec.fresnel,
+                                 sec.total_internal_reflection, sec.metal});
+  }
+  if (sec.kr > 0.0) {
+    RayState r = child(ray, RayKind::reflected, hit_in_frame + lift * facing_frame, sec.reflected,
+                       ray.media, t);
+    r.parent = id;
+    result.reflected = sec.kr * trace(r, ctx);
+  }
+  if (sec.kt > 0.0 && sec.transmitted) {
+    RayState r = child(ray, RayKind::refracted, hit_in_frame - lift * facing_frame,
+                       *sec.transmitted, beyond, t);
+    r.parent = id;
+    result.transmitted = sec.kt * trace(r, ctx);
+  }
+
+  // Step 5: the local terms.
+  if (!at_least(options_.stage, Stage::shading)) {
+    // Before lesson 5 there are no lights: the surface shows its own colour, in the share
+    // that the secondary rays leave to it.
+    result.local = c * std::max(0.0, 1.0 - sec.kr - sec.kt);
+  } else {
+    result.local = local_lighting(ray, hit_in_frame + lift * facing_frame, n_frame, facing_frame,
+                                  point, m, c, id, ctx);
+    result.ambient = ambient_term(m, c, scene_.ambient);
+  }
+  return finish(result.attenuation * (result.local + result.reflected + result.transmitted));
+}
+
+Color Tracer::local_lighting(const RayState& ray, const Vec3& lifted, const Vec3& n,
+                             const Vec3& facing, const Vec3& world_point, const Material& m,
+                             const Color& c, int id, Context& ctx) const {
+  Color sum = ambient_term(m, c, scene_.ambient);
+  const Vec3 mirror = reflect_in_frame(n);  // the mirror direction of the view ray (Phong)
+  const bool feelers = at_least(options_.stage, Stage::shadows) && options_.shadows;
+  for (size_t j = 0; j < scene_.lights.size(); ++j) {
+    const Light& light = scene_.lights[j];
+    const Vec3 to = ray.frame.apply_point(light.position) - lifted;  // both in the ray frame
+    const double distance = glm::length(to);
+    if (distance == 0.0) continue;
+    const Vec3 l = to / distance;
+    LightRecord rec;
+    rec.light = static_cast<int>(j);
+    rec.distance = distance;
+    rec.spot = spot_factor(light, world_point);
+    // Only a light in front of both the geometric and the shading surface can light it; only
+    // then is a feeler worth sending.
+    const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0 && glm::dot(n, l) > 0.0;
+    if (lit && feelers) {
+      rec.transmittance = shadow_transmittance(Frame::from_ray(lifted, to) * ray.frame, distance,
+                                               id, ray.generation, &rec.blockers, &rec.feeler, ctx);
+    }
+    rec.arriving = lit ? light.intensity * rec.spot * rec.transmittance : Color(0.0);
+    const LightTerms terms = light_terms(m, c, n, mirror, l, rec.arriving);
+    sum += terms.diffuse + terms.specular;
+    if (ctx.observer) {
+      rec.direction = glm::normalize(light.position - world_point);
+      rec.n_dot_l = terms.n_dot_l;
+      rec.cos_alpha = terms.cos_alpha;
+      rec.diffuse = terms.diffuse;
+      rec.specular = terms.specular;
+      ctx.observer->light(id, rec);
+    }
+  }
+  return sum;
+}
+
+double Tracer::transmission_of(uint32_t triangle, const Vec3& direction) const {
+  const Triangle& tri = scene_.triangles[triangle];
+  const Material& m = scene_.materials[tri.material];
+  if (options_.transparency == TransparencyModel::simple) return m.kt;
+  // The quality model: what Part (1 - F) lets through at this angle. Feelers do not bend,
+  // so the crossing is taken as from outside (index 1) into the object, whichever the side.
+  const double part = std::max(0.0, m.part());
+  const double index = scene_.objects[tri.object].refraction_index;
+  if (part <= 0.0 || index > kMetalIndex) return 0.0;
+  const Vec3 n = glm::normalize(scene_.face_normal(triangle));
+  const double cos1 = std::abs(glm::dot(direction, n));
+  const Vec3 facing = glm::dot(direction, n) < 0.0 ? n : -n;
+  const auto t = refract(direction, facing, 1.0, index);
+  if (!t) return 0.0;
+  return part * (1.0 - fresnel_unpolarised(1.0, index, cos1, t->cos_transmitted));
+}
+
+Color Tracer::shadow_transmittance(const Frame& feeler, double distance, int parent,
+                                   int generation, std::vector<uint32_t>* blockers,
+                                   int* feeler_id, Context& ctx) const {
+  const Ray world{feeler.world_origin(), glm::normalize(feeler.world_direction())};
+  ++ctx.counts.by_kind[static_cast<size_t>(RayKind::shadow)];
+  int id = -1;
+  if (ctx.observer) {
+    id = ctx.observer->begin_ray({RayKind::shadow, parent, generation + 1, world, feeler, distance, {}});
+  }
+  *feeler_id = id;
+  // Every blocker between the point and the light: an opaque one stops the light, a
+  // transparent one lets through its transmission (SPEC 5, the original's Per2).
+  bool opaque = false;
+  const RayQuery query{world, feeler, distance};
+  accel_.all_hits(
+      query,
+      [&](const Hit& h) {
+        blockers->push_back(h.triangle);
+        if (transmission_of(h.triangle, world.direction) <= 0.0) opaque = true;
+        return !opaque;
+      },
+      ctx.counts.traversal, ctx.observer);
+  // Multiplied in triangle order, so that every accelerator gives the same bits.
+  std::sort(blockers->begin(), blockers->end());
+  double through = opaque ? 0.0 : 1.0;
+  if (!opaque) {
+    for (uint32_t b : *blockers) through *= transmission_of(b, world.direction);
+  }
+  if (ctx.observer) {
+    RayResult r;
+    r.color = Color(through);
+    r.hit = !blockers->empty();
+    ctx.observer->end_ray(id, r);
+  }
+  return Color(through);
+}
+
+}  // namespace raystep

@@ -1,0 +1,195 @@
+#include "scene/build.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "core/error.hpp"
+#include "scene/limits.hpp"
+#include "scene/mesh_import.hpp"
+#include "scene/shapes.hpp"
+#include "scene/transform.hpp"
+
+namespace raystep {
+
+namespace fs = std::filesystem;
+
+std::string resolve_scene_path(const SceneDescription& d, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute() || d.file.empty()) return path;
+  return (fs::path(d.file).parent_path() / p).lexically_normal().string();
+}
+
+namespace {
+
+std::string object_place(size_t i) { return "/objects/" + std::to_string(i); }
+
+Mesh inline_mesh(const InlineMesh& in, const std::map<std::string, uint32_t>& local_material,
+                 const std::string& file, const std::string& place) {
+  Mesh m;
+  m.vertices.resize(in.vertices.size());
+  for (size_t i = 0; i < in.vertices.size(); ++i) {
+    m.vertices[i].position = in.vertices[i];
+    if (!in.normals.empty()) m.vertices[i].normal = in.normals[i];
+    if (!in.uvs.empty()) m.vertices[i].uv = in.uvs[i];
+  }
+  m.has_normals = !in.normals.empty();
+  std::set<std::array<uint32_t, 3>> seen;
+  for (size_t t = 0; t < in.triangles.size(); ++t) {
+    const auto& tri = in.triangles[t];
+    const std::string at = place + "/mesh/triangles/" + std::to_string(t);
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      throw InputError(file, at, "three different vertex indices",
+                       "[" + std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
+                           std::to_string(tri[2]) + "]");
+    }
+    auto sorted = tri;
+    std::sort(sorted.begin(), sorted.end());
+    if (!seen.insert(sorted).second) {
+      throw InputError(file, at, "a triangle not listed before", "a duplicate");
+    }
+  }
+  m.triangles = in.triangles;
+  for (const auto& name : in.triangle_materials) m.triangle_material.push_back(local_material.at(name));
+  return m;
+}
+
+}  // namespace
+
+Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings) {
+  Scene scene;
+  scene.camera = make_camera(d.camera);
+  scene.background = d.background;
+  scene.ambient = d.ambient;
+  for (const auto& l : d.lights) scene.lights.push_back(l.light);
+
+  // Materials, with their textures loaded once per file.
+  std::map<std::string, uint32_t> material_index;
+  std::map<std::string, int> texture_index;
+  for (size_t i = 0; i < d.materials.size(); ++i) {
+    Material m = d.materials[i].material;
+    if (!d.materials[i].texture.empty()) {
+      const std::string path = resolve_scene_path(d, d.materials[i].texture);
+      auto it = texture_index.find(path);
+      if (it == texture_index.end()) {
+        Image image;
+        try {
+          image = read_image(path);
+        } catch (const InputError& e) {
+          throw InputError(d.file, "/materials/" + std::to_string(i) + "/texture",
+                           "a readable texture image", "'" + path + "': " + e.found());
+        }
+        if (image.width() > limits::kMaxTextureSide || image.height() > limits::kMaxTextureSide) {
+          throw InputError(d.file, "/materials/" + std::to_string(i) + "/texture",
+                           "a texture of at most " + std::to_string(limits::kMaxTextureSide) +
+                               " texels a side",
+                           std::to_string(image.width()) + "x" + std::to_string(image.height()));
+        }
+        scene.textures.push_back({path, std::move(image)});
+        it = texture_index.emplace(path, int(scene.textures.size() - 1)).first;
+      }
+      m.texture = it->second;
+    }
+    material_index[m.name] = static_cast<uint32_t>(scene.materials.size());
+    scene.materials.push_back(m);
+  }
+  // An object may override its material's smooth flag; it then uses a variant of it.
+  auto variant = [&](uint32_t base, bool smooth) {
+    if (scene.materials[base].smooth == smooth) return base;
+    const std::string name = scene.materials[base].name + (smooth ? "#smooth" : "#flat");
+    auto it = material_index.find(name);
+    if (it != material_index.end()) return it->second;
+    Material m = scene.materials[base];
+    m.name = name;
+    m.smooth = smooth;
+    scene.materials.push_back(m);
+    return material_index[name] = static_cast<uint32_t>(scene.materials.size() - 1);
+  };
+
+  size_t degenerate = 0;
+  for (size_t i = 0; i < d.objects.size(); ++i) {
+    const ObjectDescription& od = d.objects[i];
+    const std::string place = object_place(i);
+    // The object's local materials: 0 is its own, 1 a checker plane's second colour, and an
+    // inline mesh's per-triangle names in the order they first appear.
+    std::vector<uint32_t> local{material_index.at(od.material)};
+    std::map<std::string, uint32_t> local_of_name{{od.material, 0}};
+
+    Mesh mesh;
+    if (const auto* f = std::get_if<MeshFile>(&od.geometry)) {
+      const std::string path = resolve_scene_path(d, f->path);
+      const int64_t room = limits::kMaxTriangles - static_cast<int64_t>(scene.triangles.size());
+      try {
+        mesh = import_mesh(path, room);
+      } catch (const InputError& e) {
+        throw InputError(d.file, place + "/mesh/file", e.expected(),
+                         "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " +
+                             e.found());
+      }
+    } else if (const auto* s = std::get_if<Shape>(&od.geometry)) {
+      mesh = make_shape_mesh(*s);
+      if (const auto* p = std::get_if<PlaneShape>(s); p && !p->checker_material.empty()) {
+        local.push_back(material_index.at(p->checker_material));
+      }
+    } else {
+      const auto& in = std::get<InlineMesh>(od.geometry);
+      for (const auto& name : in.triangle_materials) {
+        if (local_of_name.emplace(name, uint32_t(local.size())).second) {
+          local.push_back(material_index.at(name));
+        }
+      }
+      mesh = inline_mesh(in, local_of_name, d.file, place);
+    }
+    if (static_cast<int64_t>(scene.triangles.size() + mesh.triangles.size()) > limits::kMaxTriangles) {
+      throw InputError(d.file, place, "a scene of at most " + std::to_string(limits::kMaxTriangles) +
+                                          " triangles", std::to_string(scene.triangles.size() + mesh.triangles.size()));
+    }
+
+    apply_transform(transform_matrix(od.transform), mesh);
+    if (!mesh.has_normals) compute_area_weighted_normals(mesh);
+    if (od.smooth) {
+      for (auto& m : local) m = variant(m, *od.smooth);
+    }
+
+    Object object;
+    object.name = od.name.empty() ? "object " + std::to_string(i) : od.name;
+    object.refraction_index = od.refraction_index;
+    object.attenuation = od.attenuation;
+    object.first_triangle = static_cast<uint32_t>(scene.triangles.size());
+    const auto base = static_cast<uint32_t>(scene.vertices.size());
+    scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+      const auto& tri = mesh.triangles[t];
+      const Vec3& a = mesh.vertices[tri[0]].position;
+      const Vec3& b = mesh.vertices[tri[1]].position;
+      const Vec3& c = mesh.vertices[tri[2]].position;
+      // Zero area: the cross product vanishes against the size of the triangle. Such a
+      // triangle can never be hit (Nz = 0 for every ray) and has no normal: drop it.
+      const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+      if (!(glm::length(glm::cross(b - a, c - a)) > 1e-12 * longest * longest)) {
+        ++degenerate;
+        continue;
+      }
+      Triangle out;
+      out.v = {base + tri[0], base + tri[1], base + tri[2]};
+      out.material = local[mesh.triangle_material.empty() ? 0 : mesh.triangle_material[t]];
+      out.object = static_cast<uint32_t>(scene.objects.size());
+      scene.triangles.push_back(out);
+    }
+    object.triangle_count = static_cast<uint32_t>(scene.triangles.size()) - object.first_triangle;
+    scene.objects.push_back(object);
+  }
+  if (degenerate > 0 && warnings) {
+    warnings->push_back((d.file.empty() ? std::string("<scene>") : d.file) + ": dropped " +
+                        std::to_string(degenerate) + " degenerate (zero-area) triangle" +
+                        (degenerate == 1 ? "" : "s"));
+  }
+  if (scene.triangles.empty() && warnings) {
+    warnings->push_back((d.file.empty() ? std::string("<scene>") : d.file) +
+                        ": the scene has no triangles; the image will be the background");
+  }
+  return scene;
+}
+
+}  // namespace raystep

@@ -1,0 +1,106 @@
+#pragma once
+// A scene as its file describes it (docs/scene-format.md): what a person wrote, before meshes
+// are generated, imported, transformed and flattened into a Scene. Saving writes this back, so
+// load -> save -> load -> save gives the same file, and an imported mesh stays a file name.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "scene/camera.hpp"
+#include "scene/light.hpp"
+#include "scene/material.hpp"
+
+namespace raystep {
+
+// One step of an object's placement, applied in the order written.
+struct TransformStep {
+  enum class Kind { scale, rotate_x, rotate_y, rotate_z, translate };
+  Kind kind = Kind::translate;
+  Vec3 value{0.0};  // scale factors or translation
+  double degrees = 0.0;  // for rotations (scene files use degrees; the engine radians)
+};
+using Transform = std::vector<TransformStep>;
+
+// The built-in parametric figures, made into triangle meshes (the original's menu of figures).
+struct SphereShape {
+  Vec3 center{0.0};
+  double radius = 1.0;
+  int subdivisions = 3;  // an icosahedron split this many times: 20 * 4^n triangles
+};
+struct BoxShape {
+  Vec3 min{-0.5}, max{0.5};
+};
+struct PlaneShape {  // a square in the XZ plane at height y, facing +Y
+  Vec3 center{0.0};
+  double size = 10.0;
+  int divisions = 1;                     // cells per side
+  std::string checker_material;          // when set, cells alternate with this material
+};
+struct CylinderShape {  // axis along +Y from base centre
+  Vec3 base{0.0};
+  double radius = 0.5, height = 1.0;
+  int segments = 32;
+  bool caps = true;
+};
+using Shape = std::variant<SphereShape, BoxShape, PlaneShape, CylinderShape>;
+
+struct InlineMesh {
+  std::vector<Vec3> vertices;
+  std::vector<Vec3> normals;  // empty, or one per vertex
+  std::vector<Vec2> uvs;      // empty, or one per vertex
+  std::vector<std::array<uint32_t, 3>> triangles;
+  std::vector<std::string> triangle_materials;  // empty, or one material name per triangle
+};
+
+struct MeshFile {
+  std::string path;  // as written; relative to the scene file's folder
+};
+
+struct ObjectDescription {
+  std::string name;
+  std::variant<MeshFile, Shape, InlineMesh> geometry;
+  std::string material;  // name in SceneDescription::materials
+  std::optional<bool> smooth;  // overrides the material's smooth flag for this object
+  Transform transform;
+  double refraction_index = 1.0;
+  double attenuation = 0.0;
+};
+
+// A camera as written: it looks at a point or along a direction.
+struct CameraDescription {
+  Vec3 position{0.0, 0.0, 5.0};
+  std::optional<Vec3> look_at;
+  std::optional<Vec3> direction;
+  Vec3 up{0.0, 1.0, 0.0};
+  double screen_distance = 1.0;
+  double screen_width = 1.0;
+  int width = 320, height = 240;
+};
+
+struct LightDescription {
+  std::string name;
+  Light light;  // angles in radians inside; the file gives the cone in degrees
+};
+
+struct MaterialDescription {
+  Material material;    // material.texture is set when the scene is built
+  std::string texture;  // image file, relative to the scene file's folder; "" = none
+};
+
+struct SceneDescription {
+  std::string file;  // where it was loaded from ("" when built in memory): for messages and paths
+  CameraDescription camera;
+  Color background{0.0};
+  Color ambient{0.1};
+  std::vector<LightDescription> lights;
+  std::vector<MaterialDescription> materials;
+  std::vector<ObjectDescription> objects;
+};
+
+// The camera a description implies.
+Camera make_camera(const CameraDescription& d);
+
+}  // namespace raystep

@@ -1,0 +1,177 @@
+#include "scene/json_reader.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "scene/limits.hpp"
+
+namespace raystep {
+
+namespace {
+std::string format_number(double x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.10g", x);
+  return buffer;
+}
+}  // namespace
+
+std::string json_pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c;
+  }
+  return out;
+}
+
+std::string describe_json(const nlohmann::json& v) {
+  std::string text = v.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  switch (v.type()) {
+    case nlohmann::json::value_t::null: return "null";
+    case nlohmann::json::value_t::boolean: return "boolean " + text;
+    case nlohmann::json::value_t::string: return "string " + text;
+    case nlohmann::json::value_t::array: return "array of " + std::to_string(v.size()) + ": " + text;
+    case nlohmann::json::value_t::object: return "object " + text;
+    case nlohmann::json::value_t::number_float: {
+      const double x = v.get<double>();
+      if (!std::isfinite(x)) return "non-finite number " + format_number(x);
+      return "number " + text;
+    }
+    default: return "number " + text;
+  }
+}
+
+void JsonReader::fail(const std::string& expected) const { fail(expected, describe_json(j_)); }
+
+void JsonReader::fail(const std::string& expected, const std::string& found) const {
+  throw InputError(file_, pointer_.empty() ? "/" : pointer_, expected, found);
+}
+
+bool JsonReader::has(const char* key) const { return j_.is_object() && j_.contains(key); }
+
+JsonReader JsonReader::at(const char* key) const {
+  if (!j_.is_object()) fail("an object");
+  auto it = j_.find(key);
+  if (it == j_.end()) {
+    throw InputError(file_, pointer_.empty() ? "/" : pointer_,
+                     std::string("a member \"") + key + "\"", "none");
+  }
+  return JsonReader(*it, pointer_ + "/" + json_pointer_token(key), file_, warnings_);
+}
+
+std::optional<JsonReader> JsonReader::get(const char* key) const {
+  if (!j_.is_object()) fail("an object");
+  if (!j_.contains(key)) return std::nullopt;
+  return at(key);
+}
+
+std::vector<JsonReader> JsonReader::elements(size_t max_count) const {
+  if (!j_.is_array()) fail("an array");
+  if (j_.size() > max_count) {
+    fail("an array of at most " + std::to_string(max_count) + " elements",
+         "an array of " + std::to_string(j_.size()));
+  }
+  std::vector<JsonReader> out;
+  out.reserve(j_.size());
+  for (size_t i = 0; i < j_.size(); ++i) {
+    out.emplace_back(j_[i], pointer_ + "/" + std::to_string(i), file_, warnings_);
+  }
+  return out;
+}
+
+void JsonReader::warn_unknown(std::initializer_list<const char*> known) const {
+  if (!j_.is_object() || warnings_ == nullptr) return;
+  for (auto it = j_.begin(); it != j_.end(); ++it) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || it.key() == k;
+    if (!ok) {
+      warnings_->push_back(file_ + ": at " + pointer_ + "/" + json_pointer_token(it.key()) +
+                           ": unknown field \"" + it.key() + "\" ignored");
+    }
+  }
+}
+
+double JsonReader::number() const {
+  if (!j_.is_number()) fail("a number");
+  const double x = j_.get<double>();
+  if (!std::isfinite(x)) fail("a finite number");
+  return x;
+}
+
+double JsonReader::number_in(double lo, double hi) const {
+  const double x = number();
+  if (x < lo || x > hi) fail("a number in [" + format_number(lo) + ", " + format_number(hi) + "]");
+  return x;
+}
+
+double JsonReader::positive(double hi) const {
+  const double x = number();
+  if (!(x > 0.0) || x > hi) fail("a number in (0, " + format_number(hi) + "]");
+  return x;
+}
+
+int JsonReader::integer_in(int lo, int hi) const {
+  if (!j_.is_number_integer()) fail("a whole number");
+  const auto x = j_.get<int64_t>();
+  if (x < lo || x > hi) {
+    fail("a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<int>(x);
+}
+
+bool JsonReader::boolean() const {
+  if (!j_.is_boolean()) fail("true or false");
+  return j_.get<bool>();
+}
+
+std::string JsonReader::string() const {
+  if (!j_.is_string()) fail("a string");
+  return j_.get<std::string>();
+}
+
+std::string JsonReader::non_empty_string() const {
+  std::string s = string();
+  if (s.empty()) fail("a non-empty string");
+  return s;
+}
+
+Vec3 JsonReader::vec3() const {
+  if (!j_.is_array() || j_.size() != 3) fail("an array of 3 numbers [x, y, z]");
+  auto e = elements(3);
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) v[i] = e[i].number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+  return v;
+}
+
+Vec3 JsonReader::nonzero_vec3() const {
+  const Vec3 v = vec3();
+  if (v == Vec3(0.0)) fail("a non-zero vector");
+  return v;
+}
+
+Color JsonReader::color() const {
+  if (!j_.is_array() || j_.size() != 3) fail("an array of 3 numbers [r, g, b] in [0, 1]");
+  auto e = elements(3);
+  Color c;
+  for (int i = 0; i < 3; ++i) c[i] = e[i].number_in(0.0, 1.0);
+  return c;
+}
+
+double JsonReader::number_or(const char* key, double fallback, double lo, double hi) const {
+  auto v = get(key);
+  return v ? v->number_in(lo, hi) : fallback;
+}
+
+int JsonReader::integer_or(const char* key, int fallback, int lo, int hi) const {
+  auto v = get(key);
+  return v ? v->integer_in(lo, hi) : fallback;
+}
+
+bool JsonReader::boolean_or(const char* key, bool fallback) const {
+  auto v = get(key);
+  return v ? v->boolean() : fallback;
+}
+
+}  // namespace raystep

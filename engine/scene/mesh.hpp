@@ -1,0 +1,39 @@
+#pragma once
+// Triangle meshes with shared vertices (SPEC section 1): a vertex is stored once and triangles
+// refer to it by index, so the normal and texture coordinate at a shared corner agree.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace raystep {
+
+struct Vertex {
+  Vec3 position{0.0};
+  Vec3 normal{0.0};  // unit; the shading normal at this corner
+  Vec2 uv{0.0};      // texture coordinates
+};
+
+struct Triangle {
+  std::array<uint32_t, 3> v{};  // indices into the vertex array
+  uint32_t material = 0;        // index into Scene::materials
+  uint32_t object = 0;          // index into Scene::objects
+};
+
+// One object's mesh before it is placed in a scene: vertex indices are local to it, and the
+// material of each triangle is an index into the list of materials the object names.
+struct Mesh {
+  std::vector<Vertex> vertices;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  std::vector<uint32_t> triangle_material;  // one per triangle; empty = all use material 0
+  bool has_normals = false;                 // false: compute area-weighted normals
+};
+
+// Gives every vertex the area-weighted mean of the normals of the triangles around it: the sum
+// of the triangles' unnormalised cross products, whose length is twice their area, normalised.
+// Large triangles thus weigh more than slivers, which keeps normals stable on irregular meshes.
+void compute_area_weighted_normals(Mesh& mesh);
+
+}  // namespace raystep

@@ -1,0 +1,79 @@
+#include "scene/mesh_import.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.hpp"
+
+namespace raystep {
+
+Mesh import_mesh(const std::string& path, int64_t max_triangles) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a mesh file", "a directory");
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "a mesh file", "no such file");
+
+  Assimp::Importer importer;
+  // Lines and points are dropped; a mesh is triangles only.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                aiProcess_PreTransformVertices);
+  if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
+    throw InputError(path, "", "a mesh assimp can read (OBJ, PLY, OFF, 3DS, STL, ...)",
+                     importer.GetErrorString());
+  }
+
+  Mesh mesh;
+  int64_t triangles = 0;
+  bool all_have_normals = true;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    triangles += scene->mMeshes[i]->mNumFaces;
+    all_have_normals = all_have_normals && scene->mMeshes[i]->HasNormals();
+  }
+  if (triangles == 0) throw InputError(path, "", "a mesh with triangles", "none");
+  if (triangles > max_triangles) {
+    throw InputError(path, "", "at most " + std::to_string(max_triangles) + " triangles",
+                     std::to_string(triangles));
+  }
+
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* m = scene->mMeshes[i];
+    const auto base = static_cast<uint32_t>(mesh.vertices.size());
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      Vertex vertex;
+      const aiVector3D& p = m->mVertices[v];
+      vertex.position = {p.x, p.y, p.z};
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        throw InputError(path, "vertex " + std::to_string(mesh.vertices.size() + 1),
+                         "finite coordinates", "a non-finite number");
+      }
+      if (all_have_normals) vertex.normal = {m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z};
+      if (m->HasTextureCoords(0)) vertex.uv = {m->mTextureCoords[0][v].x, m->mTextureCoords[0][v].y};
+      mesh.vertices.push_back(vertex);
+    }
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      mesh.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  if (mesh.triangles.empty()) throw InputError(path, "", "a mesh with triangles", "none");
+  mesh.has_normals = all_have_normals;
+  if (mesh.has_normals) {
+    // A file's normals may be of any length, or zero; keep only usable ones.
+    bool usable = true;
+    for (auto& v : mesh.vertices) {
+      const double len = glm::length(v.normal);
+      if (!(len > 0.0) || !std::isfinite(len)) usable = false;
+      else v.normal /= len;
+    }
+    mesh.has_normals = usable;
+  }
+  return mesh;
+}
+
+}  // namespace raystep

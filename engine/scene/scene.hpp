@@ -1,0 +1,49 @@
+#pragma once
+// The scene the tracer sees: every object's triangles placed in world space, sharing one
+// vertex array, with the materials, lights, camera, background and ambient light Ia.
+// It is built from a SceneDescription (scene/description.hpp) by build_scene().
+#include <string>
+#include <vector>
+
+#include "core/image.hpp"
+#include "scene/camera.hpp"
+#include "scene/light.hpp"
+#include "scene/material.hpp"
+#include "scene/mesh.hpp"
+
+namespace raystep {
+
+// One object: a contiguous range of triangles with the optical properties of its interior
+// (SPEC 1: the refraction index NPr and the attenuation coefficient nnn are per object).
+struct Object {
+  std::string name;
+  double refraction_index = 1.0;
+  double attenuation = 0.0;  // delta in exp(-delta * d), per world unit
+  uint32_t first_triangle = 0;
+  uint32_t triangle_count = 0;
+};
+
+struct Texture {
+  std::string path;  // resolved file path (the mipmap filter reads it through OpenImageIO)
+  Image image;       // the texels, for the nearest-texel filter
+};
+
+struct Scene {
+  Camera camera;
+  Color background{0.0};
+  Color ambient{0.1};  // Ia
+  std::vector<Light> lights;
+  std::vector<Material> materials;
+  std::vector<Texture> textures;
+  std::vector<Object> objects;
+  std::vector<Vertex> vertices;
+  std::vector<Triangle> triangles;
+
+  Vec3 vertex(uint32_t triangle, int corner) const {
+    return vertices[triangles[triangle].v[corner]].position;
+  }
+  // The unnormalised face normal (B - A) x (C - A): its direction follows the winding.
+  Vec3 face_normal(uint32_t triangle) const;
+};
+
+}  // namespace raystep

@@ -1,0 +1,490 @@
+#include "scene/scene_json.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/temp_file.hpp"
+#include "scene/json_reader.hpp"
+#include "scene/limits.hpp"
+
+namespace raystep {
+
+using nlohmann::json;
+using ordered = nlohmann::ordered_json;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// ---- reading -------------------------------------------------------------------------------
+
+CameraDescription read_camera(const JsonReader& r) {
+  r.warn_unknown({"position", "look_at", "direction", "up", "screen_distance", "screen_width",
+                  "width", "height"});
+  CameraDescription c;
+  c.position = r.at("position").vec3();
+  const bool has_look = r.has("look_at"), has_dir = r.has("direction");
+  if (has_look == has_dir) r.fail("exactly one of \"look_at\" and \"direction\"");
+  if (has_look) {
+    c.look_at = r.at("look_at").vec3();
+    if (*c.look_at == c.position) r.at("look_at").fail("a point other than the camera position");
+  } else {
+    c.direction = r.at("direction").nonzero_vec3();
+  }
+  if (auto up = r.get("up")) c.up = up->nonzero_vec3();
+  c.screen_distance = r.has("screen_distance") ? r.at("screen_distance").positive(1e6) : 1.0;
+  c.screen_width = r.has("screen_width") ? r.at("screen_width").positive(1e6) : 1.0;
+  c.width = r.integer_or("width", 320, 1, limits::kMaxImageSide);
+  c.height = r.integer_or("height", 240, 1, limits::kMaxImageSide);
+  if (int64_t{c.width} * c.height > limits::kMaxImagePixels) {
+    r.fail("at most " + std::to_string(limits::kMaxImagePixels) + " pixels",
+           std::to_string(int64_t{c.width} * c.height));
+  }
+  const Vec3 forward = c.look_at ? *c.look_at - c.position : *c.direction;
+  if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-9) {
+    r.at("up").fail("an up vector not parallel to the viewing direction");
+  }
+  return c;
+}
+
+LightDescription read_light(const JsonReader& r) {
+  r.warn_unknown({"name", "type", "position", "direction", "cone_degrees", "intensity"});
+  LightDescription d;
+  if (auto n = r.get("name")) d.name = n->string();
+  const std::string type = r.at("type").string();
+  Light& l = d.light;
+  if (type == "omni") l.type = LightType::omni;
+  else if (type == "spot") l.type = LightType::spot;
+  else if (type == "spot_falloff") l.type = LightType::spot_falloff;
+  else r.at("type").fail("\"omni\", \"spot\" or \"spot_falloff\"");
+  l.position = r.at("position").vec3();
+  l.intensity = r.has("intensity") ? r.at("intensity").color() : Color(1.0);
+  if (l.type != LightType::omni) {
+    l.direction = glm::normalize(r.at("direction").nonzero_vec3());
+    l.cone = r.at("cone_degrees").positive(90.0) * kDeg;
+  }
+  return d;
+}
+
+MaterialDescription read_material(const JsonReader& r) {
+  r.warn_unknown({"name", "color", "ka", "kd", "ks", "kr", "kt", "phong", "smooth", "texture"});
+  MaterialDescription d;
+  Material& m = d.material;
+  m.name = r.at("name").non_empty_string();
+  if (auto c = r.get("color")) m.color = c->color();
+  m.ka = r.number_or("ka", m.ka, 0.0, 1.0);
+  m.kd = r.number_or("kd", m.kd, 0.0, 1.0);
+  m.ks = r.number_or("ks", m.ks, 0.0, 1.0);
+  m.kr = r.number_or("kr", m.kr, 0.0, 1.0);
+  m.kt = r.number_or("kt", m.kt, 0.0, 1.0);
+  m.phong = r.number_or("phong", m.phong, 0.0, 10000.0);
+  m.smooth = r.boolean_or("smooth", m.smooth);
+  if (auto t = r.get("texture")) d.texture = t->non_empty_string();
+  // Energy bounds (docs/scene-format.md): the local terms take at most everything, leaving
+  // Part = 1 - Ka - Kd - Ks >= 0 for the quality model; Kr + Kt share at most everything.
+  constexpr double slack = 1e-9;
+  if (m.ka + m.kd + m.ks > 1.0 + slack) {
+    r.fail("ka + kd + ks <= 1", "ka + kd + ks = " + std::to_string(m.ka + m.kd + m.ks));
+  }
+  if (m.kr + m.kt > 1.0 + slack) {
+    r.fail("kr + kt <= 1", "kr + kt = " + std::to_string(m.kr + m.kt));
+  }
+  return d;
+}
+
+TransformStep read_step(const JsonReader& r) {
+  if (!r.json().is_object() || r.json().size() != 1) {
+    r.fail("an object with one of \"scale\", \"rotate_x\", \"rotate_y\", \"rotate_z\", "
+           "\"translate\"");
+  }
+  TransformStep s;
+  const std::string key = r.json().begin().key();
+  const JsonReader v = r.at(key.c_str());
+  if (key == "scale") {
+    s.kind = TransformStep::Kind::scale;
+    if (v.json().is_number()) s.value = Vec3(v.positive(1e6));
+    else {
+      s.value = v.vec3();
+      if (s.value.x <= 0 || s.value.y <= 0 || s.value.z <= 0) v.fail("three positive factors");
+    }
+  } else if (key == "rotate_x" || key == "rotate_y" || key == "rotate_z") {
+    s.kind = key == "rotate_x"   ? TransformStep::Kind::rotate_x
+             : key == "rotate_y" ? TransformStep::Kind::rotate_y
+                                 : TransformStep::Kind::rotate_z;
+    s.degrees = v.number_in(-1e6, 1e6);
+  } else if (key == "translate") {
+    s.kind = TransformStep::Kind::translate;
+    s.value = v.vec3();
+  } else {
+    r.fail("one of \"scale\", \"rotate_x\", \"rotate_y\", \"rotate_z\", \"translate\"",
+           "\"" + key + "\"");
+  }
+  return s;
+}
+
+Shape read_shape(const JsonReader& r) {
+  const std::string type = r.at("type").string();
+  if (type == "sphere") {
+    r.warn_unknown({"type", "center", "radius", "subdivisions"});
+    SphereShape s;
+    if (auto c = r.get("center")) s.center = c->vec3();
+    if (auto x = r.get("radius")) s.radius = x->positive(limits::kMaxCoordinate);
+    s.subdivisions = r.integer_or("subdivisions", 3, 0, limits::kMaxSphereSubdivisions);
+    return s;
+  }
+  if (type == "box") {
+    r.warn_unknown({"type", "min", "max"});
+    BoxShape b;
+    b.min = r.at("min").vec3();
+    b.max = r.at("max").vec3();
+    if (!(b.min.x < b.max.x && b.min.y < b.max.y && b.min.z < b.max.z)) {
+      r.at("max").fail("a corner above \"min\" on every axis");
+    }
+    return b;
+  }
+  if (type == "plane") {
+    r.warn_unknown({"type", "center", "size", "divisions", "checker_material"});
+    PlaneShape p;
+    if (auto c = r.get("center")) p.center = c->vec3();
+    if (auto s = r.get("size")) p.size = s->positive(limits::kMaxCoordinate);
+    p.divisions = r.integer_or("divisions", 1, 1, limits::kMaxPlaneDivisions);
+    if (auto m = r.get("checker_material")) p.checker_material = m->non_empty_string();
+    return p;
+  }
+  if (type == "cylinder") {
+    r.warn_unknown({"type", "base", "radius", "height", "segments", "caps"});
+    CylinderShape c;
+    if (auto b = r.get("base")) c.base = b->vec3();
+    if (auto x = r.get("radius")) c.radius = x->positive(limits::kMaxCoordinate);
+    if (auto x = r.get("height")) c.height = x->positive(limits::kMaxCoordinate);
+    c.segments = r.integer_or("segments", 32, 3, limits::kMaxCylinderSegments);
+    c.caps = r.boolean_or("caps", true);
+    return c;
+  }
+  r.at("type").fail("\"sphere\", \"box\", \"plane\" or \"cylinder\"");
+}
+
+InlineMesh read_inline_mesh(const JsonReader& r) {
+  r.warn_unknown({"vertices", "normals", "uvs", "triangles", "materials"});
+  InlineMesh m;
+  const auto max = static_cast<size_t>(limits::kMaxTriangles);
+  for (const auto& v : r.at("vertices").elements(max)) m.vertices.push_back(v.vec3());
+  if (m.vertices.empty()) r.at("vertices").fail("at least 3 vertices", "none");
+  const auto count = m.vertices.size();
+  if (auto n = r.get("normals")) {
+    auto e = n->elements(max);
+    if (e.size() != count) n->fail("one normal per vertex (" + std::to_string(count) + ")",
+                                   std::to_string(e.size()));
+    for (const auto& v : e) m.normals.push_back(glm::normalize(v.nonzero_vec3()));
+  }
+  if (auto u = r.get("uvs")) {
+    auto e = u->elements(max);
+    if (e.size() != count) u->fail("one uv per vertex (" + std::to_string(count) + ")",
+                                   std::to_string(e.size()));
+    for (const auto& v : e) {
+      if (!v.json().is_array() || v.json().size() != 2) v.fail("an array of 2 numbers [u, v]");
+      auto uv = v.elements(2);
+      m.uvs.push_back({uv[0].number_in(-1e6, 1e6), uv[1].number_in(-1e6, 1e6)});
+    }
+  }
+  auto tris = r.at("triangles").elements(max);
+  if (tris.empty()) r.at("triangles").fail("at least one triangle", "none");
+  const int last = static_cast<int>(std::min<size_t>(count, INT32_MAX) - 1);
+  for (const auto& t : tris) {
+    if (!t.json().is_array() || t.json().size() != 3) t.fail("an array of 3 vertex indices");
+    auto e = t.elements(3);
+    std::array<uint32_t, 3> tri{};
+    for (int i = 0; i < 3; ++i) tri[i] = static_cast<uint32_t>(e[i].integer_in(0, last));
+    m.triangles.push_back(tri);
+  }
+  if (auto mats = r.get("materials")) {
+    auto e = mats->elements(max);
+    if (e.size() != m.triangles.size()) {
+      mats->fail("one material name per triangle (" + std::to_string(m.triangles.size()) + ")",
+                 std::to_string(e.size()));
+    }
+    for (const auto& v : e) m.triangle_materials.push_back(v.non_empty_string());
+  }
+  return m;
+}
+
+ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& materials) {
+  r.warn_unknown({"name", "mesh", "shape", "material", "smooth", "transform", "refraction_index",
+                  "attenuation"});
+  ObjectDescription o;
+  if (auto n = r.get("name")) o.name = n->string();
+  if (r.has("mesh") == r.has("shape")) r.fail("exactly one of \"mesh\" and \"shape\"");
+  if (auto mesh = r.get("mesh")) {
+    if (mesh->has("file")) {
+      mesh->warn_unknown({"file"});
+      o.geometry = MeshFile{mesh->at("file").non_empty_string()};
+    } else if (mesh->has("vertices")) {
+      o.geometry = read_inline_mesh(*mesh);
+    } else {
+      mesh->fail("an object with \"file\", or with \"vertices\" and \"triangles\"");
+    }
+  } else {
+    o.geometry = read_shape(r.at("shape"));
+  }
+  const JsonReader mat = r.at("material");
+  o.material = mat.non_empty_string();
+  if (!materials.count(o.material)) mat.fail("the name of a material in /materials");
+  auto check_name = [&](const JsonReader& at, const std::string& name) {
+    if (!materials.count(name)) at.fail("the name of a material in /materials", "\"" + name + "\"");
+  };
+  if (auto* shape = std::get_if<Shape>(&o.geometry)) {
+    if (auto* p = std::get_if<PlaneShape>(shape); p && !p->checker_material.empty()) {
+      check_name(r.at("shape").at("checker_material"), p->checker_material);
+    }
+  }
+  if (auto* m = std::get_if<InlineMesh>(&o.geometry); m && !m->triangle_materials.empty()) {
+    const auto places = r.at("mesh").at("materials").elements(m->triangle_materials.size());
+    for (size_t i = 0; i < places.size(); ++i) check_name(places[i], m->triangle_materials[i]);
+  }
+  if (auto s = r.get("smooth")) o.smooth = s->boolean();
+  if (auto t = r.get("transform")) {
+    for (const auto& step : t->elements(1000)) o.transform.push_back(read_step(step));
+  }
+  if (auto n = r.get("refraction_index")) o.refraction_index = n->positive(limits::kMaxRefractionIndex);
+  o.attenuation = r.number_or("attenuation", 0.0, 0.0, 1e6);
+  return o;
+}
+
+// nlohmann reports a syntax error by byte offset; people read lines and columns.
+std::string line_and_column(const std::string& text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+}  // namespace
+
+SceneDescription parse_scene_description(const std::string& text, const std::string& file,
+                                         std::vector<std::string>* warnings) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ...";
+    // keep the explanation after the last ": " and give the place ourselves.
+    std::string what = e.what();
+    const auto colon = what.find("syntax error");
+    const std::string detail = colon == std::string::npos ? what : what.substr(colon);
+    throw InputError(file, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1),
+                     "valid JSON", detail);
+  }
+  const JsonReader root(doc, "", file, warnings);
+  if (!doc.is_object()) root.fail("a JSON object (a scene)");
+  root.warn_unknown({"format", "version", "camera", "background", "ambient", "lights",
+                     "materials", "objects"});
+  if (auto f = root.get("format"); f && f->string() != "raystep-scene") {
+    f->fail("\"raystep-scene\"");
+  }
+  const int version = root.at("version").integer_in(0, 1000000);
+  if (version != kSceneFormatVersion) {
+    root.at("version").fail("version " + std::to_string(kSceneFormatVersion));
+  }
+
+  SceneDescription s;
+  s.file = file;
+  s.camera = read_camera(root.at("camera"));
+  if (auto b = root.get("background")) s.background = b->color();
+  if (auto a = root.get("ambient")) s.ambient = a->color();
+  if (auto lights = root.get("lights")) {
+    for (const auto& l : lights->elements(1000)) s.lights.push_back(read_light(l));
+  }
+  std::set<std::string> names;
+  for (const auto& m : root.at("materials").elements(100000)) {
+    s.materials.push_back(read_material(m));
+    if (!names.insert(s.materials.back().material.name).second) {
+      m.at("name").fail("a material name not used before");
+    }
+  }
+  auto objects = root.at("objects").elements(100000);
+  for (const auto& o : objects) s.objects.push_back(read_object(o, names));
+  return s;
+}
+
+SceneDescription load_scene_description(const std::string& path,
+                                        std::vector<std::string>* warnings) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a scene file", "a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "a readable scene file", "no such file or no permission");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse_scene_description(buffer.str(), path, warnings);
+}
+
+// ---- writing -------------------------------------------------------------------------------
+
+namespace {
+
+ordered vec(const Vec3& v) { return ordered::array({v.x, v.y, v.z}); }
+
+ordered write_shape(const Shape& shape) {
+  ordered j;
+  std::visit(
+      [&](const auto& s) {
+        using T = std::decay_t<decltype(s)>;
+        if constexpr (std::is_same_v<T, SphereShape>) {
+          j = {{"type", "sphere"}, {"center", vec(s.center)}, {"radius", s.radius},
+               {"subdivisions", s.subdivisions}};
+        } else if constexpr (std::is_same_v<T, BoxShape>) {
+          j = {{"type", "box"}, {"min", vec(s.min)}, {"max", vec(s.max)}};
+        } else if constexpr (std::is_same_v<T, PlaneShape>) {
+          j = {{"type", "plane"}, {"center", vec(s.center)}, {"size", s.size},
+               {"divisions", s.divisions}};
+          if (!s.checker_material.empty()) j["checker_material"] = s.checker_material;
+        } else {
+          j = {{"type", "cylinder"}, {"base", vec(s.base)}, {"radius", s.radius},
+               {"height", s.height}, {"segments", s.segments}, {"caps", s.caps}};
+        }
+      },
+      shape);
+  return j;
+}
+
+ordered write_inline(const InlineMesh& m) {
+  ordered j;
+  ordered v = ordered::array();
+  for (const auto& p : m.vertices) v.push_back(vec(p));
+  j["vertices"] = v;
+  if (!m.normals.empty()) {
+    ordered n = ordered::array();
+    for (const auto& p : m.normals) n.push_back(vec(p));
+    j["normals"] = n;
+  }
+  if (!m.uvs.empty()) {
+    ordered u = ordered::array();
+    for (const auto& p : m.uvs) u.push_back({p.x, p.y});
+    j["uvs"] = u;
+  }
+  ordered t = ordered::array();
+  for (const auto& tri : m.triangles) t.push_back({tri[0], tri[1], tri[2]});
+  j["triangles"] = t;
+  if (!m.triangle_materials.empty()) j["materials"] = m.triangle_materials;
+  return j;
+}
+
+const char* step_name(TransformStep::Kind k) {
+  switch (k) {
+    case TransformStep::Kind::scale: return "scale";
+    case TransformStep::Kind::rotate_x: return "rotate_x";
+    case TransformStep::Kind::rotate_y: return "rotate_y";
+    case TransformStep::Kind::rotate_z: return "rotate_z";
+    case TransformStep::Kind::translate: return "translate";
+  }
+  return "";
+}
+
+const char* light_type_name(LightType t) {
+  switch (t) {
+    case LightType::omni: return "omni";
+    case LightType::spot: return "spot";
+    case LightType::spot_falloff: return "spot_falloff";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string scene_description_to_json(const SceneDescription& s) {
+  ordered root;
+  root["format"] = "raystep-scene";
+  root["version"] = kSceneFormatVersion;
+
+  ordered cam;
+  cam["position"] = vec(s.camera.position);
+  if (s.camera.look_at) cam["look_at"] = vec(*s.camera.look_at);
+  if (s.camera.direction) cam["direction"] = vec(*s.camera.direction);
+  cam["up"] = vec(s.camera.up);
+  cam["screen_distance"] = s.camera.screen_distance;
+  cam["screen_width"] = s.camera.screen_width;
+  cam["width"] = s.camera.width;
+  cam["height"] = s.camera.height;
+  root["camera"] = cam;
+  root["background"] = vec(s.background);
+  root["ambient"] = vec(s.ambient);
+
+  ordered lights = ordered::array();
+  for (const auto& d : s.lights) {
+    ordered l;
+    if (!d.name.empty()) l["name"] = d.name;
+    l["type"] = light_type_name(d.light.type);
+    l["position"] = vec(d.light.position);
+    if (d.light.type != LightType::omni) {
+      l["direction"] = vec(d.light.direction);
+      l["cone_degrees"] = d.light.cone / kDeg;
+    }
+    l["intensity"] = vec(d.light.intensity);
+    lights.push_back(l);
+  }
+  root["lights"] = lights;
+
+  ordered materials = ordered::array();
+  for (const auto& d : s.materials) {
+    const Material& m = d.material;
+    ordered j = {{"name", m.name}, {"color", vec(m.color)}, {"ka", m.ka}, {"kd", m.kd},
+                 {"ks", m.ks}, {"kr", m.kr}, {"kt", m.kt}, {"phong", m.phong},
+                 {"smooth", m.smooth}};
+    if (!d.texture.empty()) j["texture"] = d.texture;
+    materials.push_back(j);
+  }
+  root["materials"] = materials;
+
+  ordered objects = ordered::array();
+  for (const auto& o : s.objects) {
+    ordered j;
+    if (!o.name.empty()) j["name"] = o.name;
+    if (const auto* f = std::get_if<MeshFile>(&o.geometry)) j["mesh"] = {{"file", f->path}};
+    if (const auto* m = std::get_if<InlineMesh>(&o.geometry)) j["mesh"] = write_inline(*m);
+    if (const auto* sh = std::get_if<Shape>(&o.geometry)) j["shape"] = write_shape(*sh);
+    j["material"] = o.material;
+    if (o.smooth) j["smooth"] = *o.smooth;
+    if (!o.transform.empty()) {
+      ordered t = ordered::array();
+      for (const auto& step : o.transform) {
+        ordered e;
+        if (step.kind == TransformStep::Kind::rotate_x || step.kind == TransformStep::Kind::rotate_y ||
+            step.kind == TransformStep::Kind::rotate_z) {
+          e[step_name(step.kind)] = step.degrees;
+        } else {
+          e[step_name(step.kind)] = vec(step.value);
+        }
+        t.push_back(e);
+      }
+      j["transform"] = t;
+    }
+    j["refraction_index"] = o.refraction_index;
+    j["attenuation"] = o.attenuation;
+    objects.push_back(j);
+  }
+  root["objects"] = objects;
+  return root.dump(2) + "\n";
+}
+
+void save_scene_description(const std::string& path, const SceneDescription& scene) {
+  const std::string text = scene_description_to_json(scene);
+  TempFile temp(path);
+  {
+    std::ofstream out(temp.path(), std::ios::binary);
+    out << text;
+    if (!out.flush()) throw InputError(path, "", "a writable file", "an error while writing");
+  }
+  temp.commit();
+}
+
+}  // namespace raystep

@@ -1,0 +1,15 @@
+#pragma once
+// Lesson 5: the normal used for shading. For a triangle marked smooth (Phong shading), the
+// vertex normals are interpolated over the triangle with the hit's barycentric coordinates,
+//   N = normalise((1 - u - v) N_A + u N_B + v N_C),
+// which is the affine map the original solves from the triangle's frame coordinates,
+// evaluated at x = y = 0. Flat triangles use the face normal. Before stage shading every
+// triangle is flat: lesson 5 is where the facets of a sphere melt away.
+#include "scene/scene.hpp"
+
+namespace raystep {
+
+Vec3 interpolated_normal(const Scene& scene, uint32_t triangle, double u, double v);
+Vec2 interpolated_uv(const Scene& scene, uint32_t triangle, double u, double v);
+
+}  // namespace raystep

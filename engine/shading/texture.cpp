@@ -1,0 +1,54 @@
+#include "shading/texture.hpp"
+
+#include <OpenImageIO/texture.h>
+
+#include <cmath>
+
+namespace raystep {
+
+struct TextureSampler::System {
+  OIIO::TextureSystem* ts = nullptr;
+  std::vector<OIIO::ustring> names;
+};
+
+TextureSampler::TextureSampler(const Scene& scene, TextureFilter filter)
+    : scene_(scene), filter_(filter), system_(std::make_unique<System>()) {
+  if (filter_ == TextureFilter::mipmap && !scene.textures.empty()) {
+    // A private texture system: its cache and its MIP levels, built on first use from the
+    // plain image files ("automip"), belong to this render.
+    system_->ts = OIIO::TextureSystem::create(false);
+    system_->ts->attribute("automip", 1);
+    for (const auto& t : scene.textures) system_->names.emplace_back(t.path);
+  }
+}
+
+TextureSampler::~TextureSampler() {
+  if (system_->ts) OIIO::TextureSystem::destroy(system_->ts);
+}
+
+std::pair<int, int> TextureSampler::nearest_texel(int texture, const Vec2& uv) const {
+  const Image& img = scene_.textures[texture].image;
+  const double s = uv.x - std::floor(uv.x);
+  const double t = 1.0 - (uv.y - std::floor(uv.y));  // image row 0 is the top: v = 1
+  const int x = std::min(img.width() - 1, static_cast<int>(s * img.width()));
+  const int y = std::min(img.height() - 1, static_cast<int>(t * img.height()));
+  return {x, y};
+}
+
+Color TextureSampler::sample(int texture, const Vec2& uv, double footprint) const {
+  if (filter_ == TextureFilter::nearest || system_->ts == nullptr) {
+    const auto [x, y] = nearest_texel(texture, uv);
+    return scene_.textures[texture].image.at(x, y);
+  }
+  OIIO::TextureOpt opt;
+  opt.swrap = opt.twrap = OIIO::TextureOpt::WrapPeriodic;
+  opt.mipmode = OIIO::TextureOpt::MipModeTrilinear;
+  opt.interpmode = OIIO::TextureOpt::InterpBilinear;
+  const float s = static_cast<float>(uv.x), t = static_cast<float>(1.0 - uv.y);
+  const float d = static_cast<float>(footprint);
+  float rgb[3] = {0, 0, 0};
+  system_->ts->texture(system_->names[texture], opt, s, t, d, 0.0f, 0.0f, d, 3, rgb);
+  return {rgb[0], rgb[1], rgb[2]};
+}
+
+}  // namespace raystep

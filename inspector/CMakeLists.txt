@@ -1,0 +1,1 @@
+# inspector: added with the VTK inspector issue
