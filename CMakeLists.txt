@@ -24,7 +24,8 @@ if(RAYSTEP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# -Wno-restrict: GCC 12 reports a false -Wrestrict inside std::string operator+ (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
 
 add_subdirectory(engine)
 add_subdirectory(cli)

@@ -1,0 +1,220 @@
+#include "accel/sphere_tree.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "accel/triangle_tester.hpp"
+#include "geometry/sphere_frame.hpp"
+#include "scene/scene.hpp"
+
+namespace raystep {
+
+namespace {
+
+struct TriangleSphere {
+  Vec3 center;
+  double radius;
+};
+
+// Step 1: the sphere of one triangle, from the centre of its bounding box.
+TriangleSphere triangle_sphere(const Scene& s, uint32_t t) {
+  const Vec3 a = s.vertex(t, 0), b = s.vertex(t, 1), c = s.vertex(t, 2);
+  const Vec3 center = (glm::min(a, glm::min(b, c)) + glm::max(a, glm::max(b, c))) * 0.5;
+  const double r = std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
+  return {center, r};
+}
+
+// The node's sphere: centred on the bounding box of the triangles' spheres, just big enough to
+// hold every one of them.
+TriangleSphere enclosing(const std::vector<TriangleSphere>& spheres, const uint32_t* tris, size_t n) {
+  Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < n; ++i) {
+    const auto& s = spheres[tris[i]];
+    lo = glm::min(lo, s.center - s.radius);
+    hi = glm::max(hi, s.center + s.radius);
+  }
+  const Vec3 center = (lo + hi) * 0.5;
+  double r = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const auto& s = spheres[tris[i]];
+    r = std::max(r, glm::length(s.center - center) + s.radius);
+  }
+  return {center, r};
+}
+
+}  // namespace
+
+SphereTree::SphereTree(const Scene& scene, TriangleTest test, bool nearest_first)
+    : scene_(scene), test_(test), nearest_first_(nearest_first) {
+  build();
+}
+
+void SphereTree::build() {
+  const auto n = static_cast<uint32_t>(scene_.triangles.size());
+  if (n == 0) return;
+  std::vector<TriangleSphere> spheres(n);
+  for (uint32_t t = 0; t < n; ++t) spheres[t] = triangle_sphere(scene_, t);
+
+  // Work list of nodes to split, each with the triangles it was given (breadth first, so the
+  // children of a node are contiguous in nodes_).
+  struct Pending {
+    uint32_t node;
+    std::vector<uint32_t> tris;
+  };
+  std::vector<uint32_t> all(n);
+  for (uint32_t t = 0; t < n; ++t) all[t] = t;
+  nodes_.push_back({});
+  std::vector<Pending> queue;
+  queue.push_back({0, std::move(all)});
+  constexpr int kMaxLevel = 64;
+
+  for (size_t q = 0; q < queue.size(); ++q) {
+    Pending work = std::move(queue[q]);
+    Node node;
+    node.level = nodes_[work.node].level;
+    const auto s = enclosing(spheres, work.tris.data(), work.tris.size());
+    node.center = s.center;
+    node.radius = s.radius;
+
+    // Step 2: big triangles stay here; the rest go to the octant of their sphere's centre.
+    std::vector<uint32_t> own;
+    std::array<std::vector<uint32_t>, 8> octant;
+    if (work.tris.size() > 1 && node.level < kMaxLevel) {
+      for (uint32_t t : work.tris) {
+        const auto& ts = spheres[t];
+        if (ts.radius > node.radius / 4) {
+          own.push_back(t);
+          continue;
+        }
+        const int k = (ts.center.x > node.center.x ? 1 : 0) | (ts.center.y > node.center.y ? 2 : 0) |
+                      (ts.center.z > node.center.z ? 4 : 0);
+        octant[k].push_back(t);
+      }
+    }
+    const size_t to_split = work.tris.size() - own.size();
+    const bool progress = std::none_of(octant.begin(), octant.end(), [&](const auto& o) {
+      return o.size() == to_split;
+    });
+    if (work.tris.size() <= 1 || node.level >= kMaxLevel || (to_split > 0 && !progress)) {
+      // A leaf: all its triangles in its own list.
+      own = std::move(work.tris);
+      for (auto& o : octant) o.clear();
+    }
+
+    node.first = static_cast<uint32_t>(order_.size());
+    node.count = static_cast<uint32_t>(own.size());
+    order_.insert(order_.end(), own.begin(), own.end());
+    node.first_child = static_cast<uint32_t>(nodes_.size());
+    for (auto& o : octant) {
+      if (o.empty()) continue;  // empty octants are dropped
+      Node child;
+      child.level = node.level + 1;
+      nodes_.push_back(child);
+      queue.push_back({static_cast<uint32_t>(nodes_.size() - 1), std::move(o)});
+      ++node.child_count;
+    }
+    nodes_[work.node] = node;
+    queue[q].tris.clear();
+    queue[q].tris.shrink_to_fit();
+  }
+
+  // Statistics, for lesson 7 and the benchmark.
+  stats_.nodes = nodes_.size();
+  for (const auto& nd : nodes_) {
+    stats_.depth = std::max(stats_.depth, nd.level);
+    if (stats_.big_per_level.size() <= size_t(nd.level)) {
+      stats_.big_per_level.resize(nd.level + 1);
+      stats_.nodes_per_level.resize(nd.level + 1);
+    }
+    ++stats_.nodes_per_level[nd.level];
+    if (nd.child_count == 0) {
+      ++stats_.leaves;
+      stats_.largest_leaf = std::max<size_t>(stats_.largest_leaf, nd.count);
+    } else {
+      stats_.big_per_level[nd.level] += nd.count;
+    }
+  }
+}
+
+template <class OnTriangle>
+void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
+                          TraversalObserver* observer, const double* best_t,
+                          OnTriangle&& on_triangle) const {
+  if (nodes_.empty()) return;
+  const TriangleTester test(query, test_);
+  const Frame& f = query.frame;
+  uint32_t stack[64 * 8];
+  int top = 0;
+  stack[top++] = 0;
+  uint32_t tested = 0;
+  bool stop = false;
+  while (top > 0 && !stop) {
+    const uint32_t index = stack[--top];
+    const Node& node = nodes_[index];
+    // Step 3: the sphere test in the ray frame.
+    const Vec3 c = f.apply_point(node.center);
+    const bool hit = ray_frame_hits_sphere(c, node.radius) && c.z - node.radius < query.t_max;
+    ++counts.nodes;
+    if (observer) observer->sphere_tested(index, hit);
+    if (!hit) continue;
+    if (nearest_first_ && best_t && c.z - node.radius > *best_t) continue;  // begins beyond the best hit
+    for (uint32_t i = node.first; i < node.first + node.count; ++i) {
+      const uint32_t t = order_[i];
+      const auto& v = scene_.triangles[t].v;
+      ++tested;
+      if (auto h = test(scene_.vertices[v[0]].position, scene_.vertices[v[1]].position,
+                        scene_.vertices[v[2]].position)) {
+        if (!on_triangle(Hit{h->t, h->u, h->v, t})) {
+          stop = true;
+          break;
+        }
+      }
+    }
+    if (stop || node.child_count == 0) continue;
+    if (!nearest_first_) {
+      // The original order: as stored. Pushed in reverse so the first child is visited first.
+      for (uint32_t k = node.child_count; k-- > 0;) stack[top++] = node.first_child + k;
+    } else {
+      // Nearest first: the child whose centre is least far along the ray is visited first.
+      uint32_t kids[8];
+      double depth[8];
+      for (uint32_t k = 0; k < node.child_count; ++k) {
+        kids[k] = node.first_child + k;
+        depth[k] = f.apply_point(nodes_[kids[k]].center).z;
+      }
+      for (uint32_t a = 1; a < node.child_count; ++a) {  // insertion sort, farthest first
+        for (uint32_t b = a; b > 0 && depth[b] > depth[b - 1]; --b) {
+          std::swap(depth[b], depth[b - 1]);
+          std::swap(kids[b], kids[b - 1]);
+        }
+      }
+      for (uint32_t k = 0; k < node.child_count; ++k) stack[top++] = kids[k];
+    }
+  }
+  counts.triangles += tested;
+  if (observer) observer->triangles_tested(tested);
+}
+
+std::optional<Hit> SphereTree::nearest(const RayQuery& query, TraversalCounts& counts,
+                                       TraversalObserver* observer) const {
+  std::optional<Hit> best;
+  double best_t = query.t_max;
+  traverse(query, counts, observer, &best_t, [&](const Hit& h) {
+    // Of two hits at the same distance, the lower triangle index wins, as in brute force.
+    if (h.t < best_t || (best && h.t == best_t && h.triangle < best->triangle)) {
+      best_t = h.t;
+      best = h;
+    }
+    return true;
+  });
+  return best;
+}
+
+void SphereTree::all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,
+                          TraversalCounts& counts, TraversalObserver* observer) const {
+  traverse(query, counts, observer, nullptr, [&](const Hit& h) {
+    return h.t < query.t_max ? visit(h) : true;
+  });
+}
+
+}  // namespace raystep
