@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Regenerates every lesson's reference image with the engine as it is now, using the lesson's
+# own stage. References are never drawn by hand; run this after a change that is meant to
+# change what a lesson shows, and commit the images with the change.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=./build/bin/raystep
+render() {  # folder stage [extra options]
+  local folder=$1 stage=$2; shift 2
+  "$bin" render "lessons/$folder/scene.json" -o "lessons/$folder/reference.png" --stage "$stage" -q "$@" >/dev/null
+  echo "lessons/$folder/reference.png"
+}
+render 01-primary-rays primary
+render 02-local-frames frames
