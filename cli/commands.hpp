@@ -2,11 +2,16 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace raystep::cli {
 
 // Each command adds its subcommand and returns what runs it (returning the exit code).
-std::function<int()> add_render_command(CLI::App& app);
+// words: the command line after the program's name.
+std::function<int()> add_render_command(CLI::App& app, const std::vector<std::string>& words);
+// command_line: the words raystep was called with, recorded in the ray tree for replay.
+std::function<int()> add_trace_command(CLI::App& app, const std::string& command_line);
 
 // Exit codes: 0 success, 2 bad input (scene, files, options), 130 interrupted, 1 anything else.
 constexpr int kExitBadInput = 2;

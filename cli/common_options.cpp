@@ -40,7 +40,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::IsMember({"original", "nearest-first"}))
       ->capture_default_str();
   app.add_option("--screen-distance", o.screen_distance, "Camera-to-screen distance h")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1e-9, 1e6));
   add_move_options(app, o.moves);
 }
 

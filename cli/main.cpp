@@ -31,7 +31,11 @@ int main(int argc, char** argv) {
   CLI::App app{"raystep: a ray tracer that teaches"};
   app.require_subcommand(1);
   std::map<std::string, std::function<int()>> runners;
-  runners["render"] = add_render_command(app);
+  std::vector<std::string> words(argv + 1, argv + argc);
+  std::string command_line = "raystep";
+  for (const auto& w : words) command_line += " " + w;
+  runners["render"] = add_render_command(app, words);
+  runners["trace"] = add_trace_command(app, command_line);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

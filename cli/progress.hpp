@@ -20,7 +20,7 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
 };
 
-// "rendered 320x240 in 0.41 s: 76800 primary, 0 reflected, 0 refracted, 0 shadow rays, 0.19 Mrays/s"
+// "rendered 320x240 in 0.41 s with bvh: 76800 primary, 0 reflected, 0 refracted, 0 shadow rays, 0.19 Mrays/s"
 std::string render_summary(int width, int height, double seconds, const RayCounts& counts,
                            const std::string& accel);
 

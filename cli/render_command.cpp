@@ -19,19 +19,26 @@ struct RenderArgs {
   std::string output;
   std::string save_scene;
   bool quiet = false;
+  std::vector<std::string> words;  // the command line, for the replay command
 };
 
-// The command that replays one pixel, printed when a render meets an impossible value.
-std::string replay_command(const RenderArgs& a, int x, int y) {
-  std::string cmd = "raystep trace " + a.common.scene_path + " --pixel " + std::to_string(x) + "," +
-                    std::to_string(y) + " --stage " + a.common.stage + " --depth " +
-                    std::to_string(a.common.depth) + " --transparency " + a.common.transparency +
-                    " --accel " + a.common.accel;
-  if (a.common.no_shadows) cmd += " --no-shadows";
-  if (a.common.aa) cmd += " --aa";
-  if (a.common.width) cmd += " --width " + std::to_string(a.common.width);
-  if (a.common.height) cmd += " --height " + std::to_string(a.common.height);
-  return cmd + " -o pixel.json";
+// The command that replays one pixel, printed when a render meets an impossible value: the
+// same words, with `trace` for `render`, the pixel, and a ray-tree file for the image.
+std::string replay_command(const std::vector<std::string>& args, int x, int y) {
+  std::string cmd = "raystep trace";
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "render") continue;
+    if (a == "-q" || a == "--quiet") continue;
+    if (a == "-o" || a == "--output" || a == "--save-scene") {
+      ++i;  // and its value
+      continue;
+    }
+    if (a.rfind("--output=", 0) == 0 || a.rfind("--save-scene=", 0) == 0) continue;
+    const bool plain = a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/+:") == std::string::npos;
+    cmd += " " + (plain ? a : "'" + a + "'");
+  }
+  return cmd + " --pixel " + std::to_string(x) + "," + std::to_string(y) + " -o pixel.json";
 }
 
 int run_render(const RenderArgs& a) {
@@ -59,7 +66,16 @@ int run_render(const RenderArgs& a) {
     std::cerr << "interrupted: no image written\n";
     return kExitInterrupted;
   }
-  write_image(a.output, image);
+  try {
+    write_image(a.output, image);
+  } catch (const InputError&) {
+    // Ctrl-C while writing removes the temporary file under the writer's feet.
+    if (interrupted()) {
+      std::cerr << "interrupted: no image written\n";
+      return kExitInterrupted;
+    }
+    throw;
+  }
   if (!a.quiet) {
     std::cerr << render_summary(image.width(), image.height(), stats.seconds, stats.counts,
                                 accel->name())
@@ -69,7 +85,7 @@ int run_render(const RenderArgs& a) {
     const auto [x, y] = stats.bad_pixels.front();
     std::cerr << "error: " << stats.bad_pixels.size()
               << " pixel(s) came out NaN, infinite or negative; replay the first with:\n  "
-              << replay_command(a, x, y) << "\n";
+              << replay_command(a.words, x, y) << "\n";
     return 1;
   }
   std::cout << a.output << "\n";
@@ -78,8 +94,9 @@ int run_render(const RenderArgs& a) {
 
 }  // namespace
 
-std::function<int()> add_render_command(CLI::App& app) {
+std::function<int()> add_render_command(CLI::App& app, const std::vector<std::string>& words) {
   auto args = std::make_shared<RenderArgs>();
+  args->words = words;
   CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image file");
   add_common_options(*cmd, args->common);
   cmd->add_option("-o,--output", args->output, "Image file; its extension picks the format (png, exr, tif, jpg, ...)")

@@ -4,26 +4,31 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "scene/limits.hpp"
 #include "scene/transform.hpp"
 
 namespace raystep::cli {
 
 void add_move_options(CLI::App& app, SceneMoves& m) {
   const std::string g = "Scene and camera moves";
+  // The same bounds as the scene file's (scene/limits.hpp), so --save-scene never writes a
+  // scene that raystep would refuse to load.
+  const auto kAngle = CLI::Range(-1e6, 1e6);
+  const auto kDistance = CLI::Range(-limits::kMaxCoordinate, limits::kMaxCoordinate);
   app.add_option("--object", m.objects, "Object to move (by name; repeat; default: all)")->group(g);
-  app.add_option("--scale", m.scale, "Scale the objects")->check(CLI::PositiveNumber)->group(g);
-  app.add_option("--rotate-x", m.rotate_x, "Rotate the objects about OX, degrees")->group(g);
-  app.add_option("--rotate-y", m.rotate_y, "Rotate the objects about OY, degrees")->group(g);
-  app.add_option("--rotate-z", m.rotate_z, "Rotate the objects about OZ, degrees")->group(g);
+  app.add_option("--scale", m.scale, "Scale the objects")->check(CLI::Range(1e-6, 1e6))->group(g);
+  app.add_option("--rotate-x", m.rotate_x, "Rotate the objects about OX, degrees")->check(kAngle)->group(g);
+  app.add_option("--rotate-y", m.rotate_y, "Rotate the objects about OY, degrees")->check(kAngle)->group(g);
+  app.add_option("--rotate-z", m.rotate_z, "Rotate the objects about OZ, degrees")->check(kAngle)->group(g);
   app.add_option("--translate", m.translate, "Move the objects by X,Y,Z")
-      ->expected(3)->delimiter(',')->group(g);
+      ->expected(3)->delimiter(',')->check(kDistance)->group(g);
   app.add_flag("--move-lights", m.move_lights, "Move the lights with the objects")->group(g);
-  app.add_option("--turn-right", m.turn_right, "Turn the camera right (negative: left), degrees")->group(g);
-  app.add_option("--turn-up", m.turn_up, "Turn the camera up (negative: down), degrees")->group(g);
-  app.add_option("--roll", m.roll, "Roll the camera clockwise, degrees")->group(g);
-  app.add_option("--move-right", m.move_right, "Move the camera right (negative: left)")->group(g);
-  app.add_option("--move-up", m.move_up, "Move the camera up (negative: down)")->group(g);
-  app.add_option("--move-forward", m.move_forward, "Move the camera forward (negative: back)")->group(g);
+  app.add_option("--turn-right", m.turn_right, "Turn the camera right (negative: left), degrees")->check(kAngle)->group(g);
+  app.add_option("--turn-up", m.turn_up, "Turn the camera up (negative: down), degrees")->check(kAngle)->group(g);
+  app.add_option("--roll", m.roll, "Roll the camera clockwise, degrees")->check(kAngle)->group(g);
+  app.add_option("--move-right", m.move_right, "Move the camera right (negative: left)")->check(kDistance)->group(g);
+  app.add_option("--move-up", m.move_up, "Move the camera up (negative: down)")->check(kDistance)->group(g);
+  app.add_option("--move-forward", m.move_forward, "Move the camera forward (negative: back)")->check(kDistance)->group(g);
 }
 
 void apply_moves(const SceneMoves& m, SceneDescription& d) {

@@ -16,6 +16,8 @@ packages=(
   libvtk9-dev xvfb xauth libgl1-mesa-dri
   # meshes, reference renderer, plots
   glmark2-data povray gnuplot-nox
+  # tests: JSON Schema validation of scene files and ray trees
+  python3-jsonschema
 )
 
 missing=()

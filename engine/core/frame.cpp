@@ -8,8 +8,10 @@ namespace raystep {
 Frame::Frame() : m_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0} {}
 
 Frame Frame::from_direction(const Vec3& d) {
-  const double r = std::sqrt(d.x * d.x + d.y * d.y);  // length of d's shadow on the XY plane
-  const double len = std::sqrt(r * r + d.z * d.z);
+  // hypot, not sqrt(x*x + y*y): the squares of very small or very large components would
+  // lose their precision or overflow.
+  const double r = std::hypot(d.x, d.y);  // length of d's shadow on the XY plane
+  const double len = std::hypot(r, d.z);
   assert(len > 0.0 && "a frame needs a non-zero direction");
 
   // Step 1, rotate about OZ by alpha so that d falls into the YZ plane (its x becomes 0):

@@ -1,6 +1,6 @@
 #pragma once
 // The engine grows through the lessons; --stage switches its features on in lesson order, and
-// each stage includes everything before it (docs/stages.md).
+// each stage includes everything before it (docs/architecture.md, "Stages").
 #include <optional>
 #include <string>
 #include <string_view>

@@ -5,12 +5,11 @@
 #include <limits>
 
 #include "accel/triangle_tester.hpp"
-#include "optics/fresnel.hpp"
 #include "optics/reflect.hpp"
-#include "optics/refract.hpp"
 #include "shading/lights.hpp"
 #include "shading/surface_normal.hpp"
 #include "shading/whitted.hpp"
+#include "shadows/feeler.hpp"
 
 namespace raystep {
 
@@ -61,13 +60,31 @@ Tracer::Tracer(const Scene& scene, const Accelerator& accel, const RenderOptions
       test_(options.stage == Stage::primary ? TriangleTest::world : TriangleTest::frame),
       pixel_angle_(scene.camera.screen_width / scene.camera.width / scene.camera.screen_distance) {}
 
-Color Tracer::pixel(int x, int y, RayCounts& counts, RayObserver* observer) const {
-  if (!options_.antialias) return sample(x + 0.5, y + 0.5, counts, observer);
-  // SPEC 2: four rays through (i +- 0.25, j +- 0.25) of the pixel, averaged.
-  Color sum(0.0);
+Tracer::SamplePoints Tracer::sample_points(int x, int y, bool antialias) {
+  SamplePoints s;
+  if (!antialias) {
+    s.points[0] = {x + 0.5, y + 0.5};
+    return s;
+  }
+  // SPEC 2: four rays through (i +- 0.25, j +- 0.25) of the pixel centre, averaged.
+  s.count = 0;
   for (double dy : {-0.25, 0.25})
-    for (double dx : {-0.25, 0.25}) sum += sample(x + 0.5 + dx, y + 0.5 + dy, counts, observer);
-  return sum * 0.25;
+    for (double dx : {-0.25, 0.25}) s.points[s.count++] = {x + 0.5 + dx, y + 0.5 + dy};
+  return s;
+}
+
+Color Tracer::combine(const Color* colors, int count) {
+  if (count == 1) return colors[0];
+  Color sum(0.0);
+  for (int i = 0; i < count; ++i) sum += colors[i];
+  return sum / double(count);
+}
+
+Color Tracer::pixel(int x, int y, RayCounts& counts, RayObserver* observer) const {
+  const SamplePoints s = sample_points(x, y, options_.antialias);
+  std::array<Color, 4> colors;
+  for (int i = 0; i < s.count; ++i) colors[i] = sample(s.points[i].x, s.points[i].y, counts, observer);
+  return combine(colors.data(), s.count);
 }
 
 Color Tracer::sample(double px, double py, RayCounts& counts, RayObserver* observer) const {
@@ -274,23 +291,6 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& lifted, const Vec3
   return sum;
 }
 
-double Tracer::transmission_of(uint32_t triangle, const Vec3& direction) const {
-  const Triangle& tri = scene_.triangles[triangle];
-  const Material& m = scene_.materials[tri.material];
-  if (options_.transparency == TransparencyModel::simple) return m.kt;
-  // The quality model: what Part (1 - F) lets through at this angle. Feelers do not bend,
-  // so the crossing is taken as from outside (index 1) into the object, whichever the side.
-  const double part = std::max(0.0, m.part());
-  const double index = scene_.objects[tri.object].refraction_index;
-  if (part <= 0.0 || index > kMetalIndex) return 0.0;
-  const Vec3 n = glm::normalize(scene_.face_normal(triangle));
-  const double cos1 = std::abs(glm::dot(direction, n));
-  const Vec3 facing = glm::dot(direction, n) < 0.0 ? n : -n;
-  const auto t = refract(direction, facing, 1.0, index);
-  if (!t) return 0.0;
-  return part * (1.0 - fresnel_unpolarised(1.0, index, cos1, t->cos_transmitted));
-}
-
 Color Tracer::shadow_transmittance(const Frame& feeler, double distance, int parent,
                                    int generation, std::vector<uint32_t>* blockers,
                                    int* feeler_id, Context& ctx) const {
@@ -301,24 +301,11 @@ Color Tracer::shadow_transmittance(const Frame& feeler, double distance, int par
     id = ctx.observer->begin_ray({RayKind::shadow, parent, generation + 1, world, feeler, distance, {}});
   }
   *feeler_id = id;
-  // Every blocker between the point and the light: an opaque one stops the light, a
-  // transparent one lets through its transmission (SPEC 5, the original's Per2).
-  bool opaque = false;
   const RayQuery query{world, feeler, distance};
-  accel_.all_hits(
-      query,
-      [&](const Hit& h) {
-        blockers->push_back(h.triangle);
-        if (transmission_of(h.triangle, world.direction) <= 0.0) opaque = true;
-        return !opaque;
-      },
-      ctx.counts.traversal, ctx.observer);
-  // Multiplied in triangle order, so that every accelerator gives the same bits.
-  std::sort(blockers->begin(), blockers->end());
-  double through = opaque ? 0.0 : 1.0;
-  if (!opaque) {
-    for (uint32_t b : *blockers) through *= transmission_of(b, world.direction);
-  }
+  FeelerResult f = cast_feeler(scene_, accel_, options_.transparency, test_, query,
+                               ctx.counts.traversal, ctx.observer);
+  const double through = f.transmittance;
+  *blockers = std::move(f.blockers);
   if (ctx.observer) {
     RayResult r;
     r.color = Color(through);

@@ -36,12 +36,23 @@ class Tracer {
   // rays through (x + 0.5 +- 0.25, y + 0.5 +- 0.25).
   Color pixel(int x, int y, RayCounts& counts, RayObserver* observer = nullptr) const;
 
+  // The image points pixel() samples, in the order it adds them, and how it combines their
+  // colours: the recorder uses both, so a traced pixel equals the rendered one bit for bit.
+  struct SamplePoints {
+    std::array<Vec2, 4> points;
+    int count = 1;
+  };
+  static SamplePoints sample_points(int x, int y, bool antialias);
+  static Color combine(const Color* colors, int count);
+
   // One primary ray through the image point (px, py), in pixel units.
   Color sample(double px, double py, RayCounts& counts, RayObserver* observer = nullptr) const;
 
   // The offset that lifts a secondary ray's origin off the surface (lesson 3): along the
   // geometric normal, to the side the new ray leaves into, by this much times (1 + |P|max).
-  static constexpr double kOffsetScale = 1e-6;
+  // 1e-5 keeps the float accelerators (BVH, Embree), whose hit distances are good to about
+  // 1e-7 of the coordinates, from finding the surface the ray starts on.
+  static constexpr double kOffsetScale = 1e-5;
 
  private:
   struct RayState {
@@ -64,7 +75,6 @@ class Tracer {
                        const Color& c, int id, Context& ctx) const;
   Color shadow_transmittance(const Frame& feeler, double distance, int parent, int generation,
                              std::vector<uint32_t>* blockers, int* feeler_id, Context& ctx) const;
-  double transmission_of(uint32_t triangle, const Vec3& direction) const;
   RayState child(const RayState& parent, RayKind kind, const Vec3& origin_in_frame,
                  const Vec3& direction_in_frame, const MediumStack& media, double t) const;
 

@@ -62,7 +62,13 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
   scene.camera = make_camera(d.camera);
   scene.background = d.background;
   scene.ambient = d.ambient;
-  for (const auto& l : d.lights) scene.lights.push_back(l.light);
+  // Vectors are kept in the description as written (so saving gives back the same file) and
+  // made unit here.
+  for (const auto& l : d.lights) {
+    Light light = l.light;
+    light.direction = glm::normalize(light.direction);
+    scene.lights.push_back(light);
+  }
 
   // Materials, with their textures loaded once per file.
   std::map<std::string, uint32_t> material_index;
@@ -95,16 +101,18 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     scene.materials.push_back(m);
   }
   // An object may override its material's smooth flag; it then uses a variant of it.
+  // Variants are keyed by (material, flag), apart from the user's names, so no name a user
+  // chooses can be mistaken for one.
+  std::map<std::pair<uint32_t, bool>, uint32_t> variants;
   auto variant = [&](uint32_t base, bool smooth) {
     if (scene.materials[base].smooth == smooth) return base;
-    const std::string name = scene.materials[base].name + (smooth ? "#smooth" : "#flat");
-    auto it = material_index.find(name);
-    if (it != material_index.end()) return it->second;
+    auto it = variants.find({base, smooth});
+    if (it != variants.end()) return it->second;
     Material m = scene.materials[base];
-    m.name = name;
+    m.name += smooth ? " (smooth)" : " (flat)";
     m.smooth = smooth;
     scene.materials.push_back(m);
-    return material_index[name] = static_cast<uint32_t>(scene.materials.size() - 1);
+    return variants[{base, smooth}] = static_cast<uint32_t>(scene.materials.size() - 1);
   };
 
   size_t degenerate = 0;

@@ -4,10 +4,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "scene/limits.hpp"
 
 namespace raystep {
 
@@ -50,6 +52,10 @@ Mesh import_mesh(const std::string& path, int64_t max_triangles) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
         throw InputError(path, "vertex " + std::to_string(mesh.vertices.size() + 1),
                          "finite coordinates", "a non-finite number");
+      }
+      if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > limits::kMaxCoordinate) {
+        throw InputError(path, "vertex " + std::to_string(mesh.vertices.size() + 1),
+                         "coordinates within +-1e9", std::to_string(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)})));
       }
       if (all_have_normals) vertex.normal = {m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z};
       if (m->HasTextureCoords(0)) vertex.uv = {m->mTextureCoords[0][v].x, m->mTextureCoords[0][v].y};

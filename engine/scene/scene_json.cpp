@@ -47,13 +47,14 @@ CameraDescription read_camera(const JsonReader& r) {
   }
   const Vec3 forward = c.look_at ? *c.look_at - c.position : *c.direction;
   if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-9) {
-    r.at("up").fail("an up vector not parallel to the viewing direction");
+    const std::string expected = "an up vector not parallel to the viewing direction";
+    if (r.has("up")) r.at("up").fail(expected);
+    r.fail(expected + " (the default up is [0, 1, 0]: give \"up\")", "a camera looking straight up or down");
   }
   return c;
 }
 
 LightDescription read_light(const JsonReader& r) {
-  r.warn_unknown({"name", "type", "position", "direction", "cone_degrees", "intensity"});
   LightDescription d;
   if (auto n = r.get("name")) d.name = n->string();
   const std::string type = r.at("type").string();
@@ -62,10 +63,13 @@ LightDescription read_light(const JsonReader& r) {
   else if (type == "spot") l.type = LightType::spot;
   else if (type == "spot_falloff") l.type = LightType::spot_falloff;
   else r.at("type").fail("\"omni\", \"spot\" or \"spot_falloff\"");
+  // An omni light has no direction or cone: such fields would be silently dropped, so warn.
+  if (l.type == LightType::omni) r.warn_unknown({"name", "type", "position", "intensity"});
+  else r.warn_unknown({"name", "type", "position", "direction", "cone_degrees", "intensity"});
   l.position = r.at("position").vec3();
   l.intensity = r.has("intensity") ? r.at("intensity").color() : Color(1.0);
   if (l.type != LightType::omni) {
-    l.direction = glm::normalize(r.at("direction").nonzero_vec3());
+    l.direction = r.at("direction").nonzero_vec3();  // kept as written; normalised when built
     l.cone = r.at("cone_degrees").positive(90.0) * kDeg;
   }
   return d;
@@ -107,10 +111,13 @@ TransformStep read_step(const JsonReader& r) {
   const JsonReader v = r.at(key.c_str());
   if (key == "scale") {
     s.kind = TransformStep::Kind::scale;
-    if (v.json().is_number()) s.value = Vec3(v.positive(1e6));
-    else {
+    if (v.json().is_number()) {
+      s.value = Vec3(v.positive(1e6));
+    } else {
       s.value = v.vec3();
-      if (s.value.x <= 0 || s.value.y <= 0 || s.value.z <= 0) v.fail("three positive factors");
+      for (int k = 0; k < 3; ++k) {
+        if (!(s.value[k] > 0) || s.value[k] > 1e6) v.fail("three factors in (0, 1e6]");
+      }
     }
   } else if (key == "rotate_x" || key == "rotate_y" || key == "rotate_z") {
     s.kind = key == "rotate_x"   ? TransformStep::Kind::rotate_x
@@ -174,13 +181,15 @@ InlineMesh read_inline_mesh(const JsonReader& r) {
   InlineMesh m;
   const auto max = static_cast<size_t>(limits::kMaxTriangles);
   for (const auto& v : r.at("vertices").elements(max)) m.vertices.push_back(v.vec3());
-  if (m.vertices.empty()) r.at("vertices").fail("at least 3 vertices", "none");
+  if (m.vertices.size() < 3) {
+    r.at("vertices").fail("at least 3 vertices", std::to_string(m.vertices.size()));
+  }
   const auto count = m.vertices.size();
   if (auto n = r.get("normals")) {
     auto e = n->elements(max);
     if (e.size() != count) n->fail("one normal per vertex (" + std::to_string(count) + ")",
                                    std::to_string(e.size()));
-    for (const auto& v : e) m.normals.push_back(glm::normalize(v.nonzero_vec3()));
+    for (const auto& v : e) m.normals.push_back(v.nonzero_vec3());  // normalised when built
   }
   if (auto u = r.get("uvs")) {
     auto e = u->elements(max);
@@ -476,7 +485,24 @@ std::string scene_description_to_json(const SceneDescription& s) {
   return root.dump(2) + "\n";
 }
 
-void save_scene_description(const std::string& path, const SceneDescription& scene) {
+namespace {
+// A relative mesh or texture path names a file beside the scene file. Saved elsewhere, it must
+// be rewritten relative to the new file's folder, or the saved scene would lose its meshes.
+std::string rebase(const std::string& path, const std::string& from_file, const std::string& to_file) {
+  namespace fs = std::filesystem;
+  if (path.empty() || fs::path(path).is_absolute() || from_file.empty()) return path;
+  const fs::path from_dir = fs::absolute(fs::path(from_file)).parent_path();
+  const fs::path to_dir = fs::absolute(fs::path(to_file)).parent_path();
+  return (from_dir / path).lexically_normal().lexically_relative(to_dir).string();
+}
+}  // namespace
+
+void save_scene_description(const std::string& path, const SceneDescription& original) {
+  SceneDescription scene = original;
+  for (auto& o : scene.objects) {
+    if (auto* f = std::get_if<MeshFile>(&o.geometry)) f->path = rebase(f->path, original.file, path);
+  }
+  for (auto& m : scene.materials) m.texture = rebase(m.texture, original.file, path);
   const std::string text = scene_description_to_json(scene);
   TempFile temp(path);
   {

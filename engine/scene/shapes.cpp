@@ -53,7 +53,8 @@ Mesh make_sphere(const SphereShape& s) {
   Mesh m;
   m.vertices.reserve(p.size());
   for (const auto& n : p) {
-    const Vec2 uv{0.5 + std::atan2(n.z, n.x) / (2 * kPi), std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi};
+    // v runs bottom (0) to top (1), as on every other shape and in the texture sampler.
+    const Vec2 uv{0.5 + std::atan2(n.z, n.x) / (2 * kPi), 1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi};
     add_vertex(m, s.center + s.radius * n, n, uv);
   }
   m.triangles = std::move(f);

@@ -1,0 +1,53 @@
+#include "shadows/feeler.hpp"
+
+#include <algorithm>
+
+#include "accel/triangle_tester.hpp"
+#include "optics/fresnel.hpp"
+#include "optics/refract.hpp"
+
+namespace raystep {
+
+double surface_transmission(const Scene& scene, TransparencyModel model, uint32_t triangle,
+                            const Vec3& direction) {
+  const Triangle& tri = scene.triangles[triangle];
+  const Material& m = scene.materials[tri.material];
+  if (model == TransparencyModel::simple) return m.kt;
+  const double part = m.part();
+  const double index = scene.objects[tri.object].refraction_index;
+  if (part <= 0.0 || index > kMetalIndex) return 0.0;
+  const Vec3 n = glm::normalize(scene.face_normal(triangle));
+  const Vec3 facing = glm::dot(direction, n) < 0.0 ? n : -n;
+  const auto t = refract(direction, facing, 1.0, index);
+  if (!t) return 0.0;
+  return part * (1.0 - fresnel_unpolarised(1.0, index, t->cos_incident, t->cos_transmitted));
+}
+
+FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, TransparencyModel model,
+                         TriangleTest test, const RayQuery& query, TraversalCounts& counts,
+                         TraversalObserver* observer) {
+  FeelerResult r;
+  const TriangleTester exact(query, test);
+  bool opaque = false;
+  accel.all_hits(
+      query,
+      [&](const Hit& h) {
+        const auto confirmed = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
+                                     scene.vertex(h.triangle, 2));
+        if (!confirmed || confirmed->t >= query.t_max) return true;  // a float near-miss: not a blocker
+        r.blockers.push_back(h.triangle);
+        if (surface_transmission(scene, model, h.triangle, query.ray.direction) <= 0.0) opaque = true;
+        return !opaque;
+      },
+      counts, observer);
+  std::sort(r.blockers.begin(), r.blockers.end());
+  r.blockers.erase(std::unique(r.blockers.begin(), r.blockers.end()), r.blockers.end());
+  if (opaque) {
+    r.transmittance = 0.0;
+    return r;
+  }
+  for (uint32_t b : r.blockers) r.transmittance *= surface_transmission(scene, model, b, query.ray.direction);
+  return r;
+}
+
+}  // namespace raystep

@@ -1,0 +1,37 @@
+#pragma once
+// Lesson 6: shadows. From a lit point, a "feeler" -- a shadow ray -- goes towards each light,
+// in a frame whose +Z points at the light (SPEC 5). Every triangle it crosses before the light
+// is a blocker: an opaque one stops the light; a transparent one lets through its
+// transmission. What arrives is the product over the blockers (the original's Per2).
+//
+// Feelers do not bend: light seen through glass is not focused (no caustics), only dimmed.
+#include <vector>
+
+#include "accel/accelerator.hpp"
+#include "optics/transparency.hpp"
+#include "scene/scene.hpp"
+
+namespace raystep {
+
+// The share of light one crossing of `triangle` lets through, for a feeler along `direction`:
+//   simple model:     the triangle's Kt;
+//   refraction model: Part (1 - F), F the Fresnel reflectance at this angle, taken as from
+//                     outside (index 1) into the object since the feeler does not bend;
+//                     0 for a metal (index above 10000).
+double surface_transmission(const Scene& scene, TransparencyModel model, uint32_t triangle,
+                            const Vec3& direction);
+
+struct FeelerResult {
+  double transmittance = 1.0;     // 1: the light arrives whole; 0: shadowed
+  std::vector<uint32_t> blockers; // the triangles crossed, in increasing index
+};
+
+// query: the feeler, from the lifted surface point to the light (t_max = the light's distance).
+// Each hit the accelerator reports is confirmed with the stage's own triangle test, so every
+// accelerator finds the same blockers, and they are multiplied in triangle order, so the
+// result is the same to the last bit.
+FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, TransparencyModel model,
+                         TriangleTest test, const RayQuery& query, TraversalCounts& counts,
+                         TraversalObserver* observer);
+
+}  // namespace raystep

@@ -1,0 +1,14 @@
+#pragma once
+// Runs a command line and captures what it printed and its exit code (for CLI tests).
+#include <string>
+
+namespace raystep::test {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+RunResult run_command(const std::string& command);
+
+}  // namespace raystep::test
