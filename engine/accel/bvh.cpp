@@ -1,21 +1,46 @@
 #include "accel/bvh.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <cstdlib>
 
+#include "geometry/triangle_frame.hpp"
 #include "scene/scene.hpp"
 
 namespace raystep {
 
 namespace {
 
-constexpr int kBins = 16;
-constexpr int kMaxLeaf = 4;
 constexpr float kInf = std::numeric_limits<float>::infinity();
+// SAH constants, in units of one triangle test.
 constexpr float kNodeCost = 1.0f, kTriCost = 1.0f;
-constexpr int kMedianDepth = 40;
+constexpr uint32_t kMaxLeaf = 4;       // a node this small becomes a leaf when SAH says so
+constexpr uint32_t kHardLeaf = 16;     // ... and always when no split separates its centroids
+constexpr int kMedianDepth = 96;       // from this depth on, median splits (bounds the depth)
+constexpr int kStackSize = 3 * 128;    // 3 entries per level of the 4-wide tree, which is
+                                       // at most (kMedianDepth + log2(kMaxTriangles)) / 1 deep
+constexpr uint32_t kParallelGrain = 4096;  // subtrees below this size are built by one task
+// A child reference (Node4::child): a node's index, or a leaf: kLeafBit, its first triangle
+// shifted by kCountBits, and its count minus 1 (so at most 16 triangles, 2^27 in all).
+constexpr uint32_t kLeafBit = 0x80000000u;
+constexpr uint32_t kCountBits = 4;
+constexpr uint32_t kCountMask = (1u << kCountBits) - 1;
+static_assert(kHardLeaf <= (1u << kCountBits));
+
+// A node of the binary tree the build makes first (then collapsed into 4-wide nodes).
+struct BinNode {
+  float lo[3];
+  uint32_t first;  // interior: the left child (the right is first + 1); leaf: first triangle
+  float hi[3];
+  uint32_t count;  // 0: interior
+};
 
 struct Box {
   glm::vec3 lo{kInf}, hi{-kInf};
@@ -33,256 +58,613 @@ struct Box {
   }
 };
 
+// One triangle during the build: its box (rounded outwards from the double corners) and its
+// scene index. The centroid is taken as lo + hi (twice the centre: only order matters).
 struct Prim {
-  Box box;
-  glm::vec3 centroid;
+  glm::vec3 lo;
+  uint32_t id;
+  glm::vec3 hi;
+  uint32_t pad;
+  glm::vec3 c2() const { return lo + hi; }
 };
 
-}  // namespace
-
-Bvh::Bvh(const Scene& scene) {
-  const auto start = std::chrono::steady_clock::now();
-  build(scene);
-  stats_.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+float round_down(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) > x) f = std::nextafter(f, -kInf);
+  return f;
+}
+float round_up(double x) {
+  float f = static_cast<float>(x);
+  if (static_cast<double>(f) < x) f = std::nextafter(f, kInf);
+  return f;
 }
 
-void Bvh::build(const Scene& scene) {
-  const auto n = static_cast<uint32_t>(scene.triangles.size());
-  if (n == 0) return;
-  std::vector<Prim> prims(n);
-  for (uint32_t t = 0; t < n; ++t) {
-    Box b;
-    for (int k = 0; k < 3; ++k) b.grow(glm::vec3(scene.vertex(t, k)));
-    prims[t] = {b, (b.lo + b.hi) * 0.5f};
-  }
-  index_.resize(n);
-  for (uint32_t t = 0; t < n; ++t) index_[t] = t;
-  nodes_.reserve(2 * n / kMaxLeaf + 2);
-  nodes_.push_back({});
+struct Task {
+  uint32_t slot;  // the node this task fills
+  uint32_t begin, end;
+  Box box, cbox;  // bounds of the boxes and of the centroids (lo + hi)
+  int depth;
+};
 
-  struct Task {
-    uint32_t node, begin, end;
-    int depth;
-  };
-  std::vector<Task> stack{{0, 0, n, 0}};
-  while (!stack.empty()) {
-    const Task task = stack.back();
-    stack.pop_back();
-    Box bounds, centroids;
-    for (uint32_t i = task.begin; i < task.end; ++i) {
-      bounds.grow(prims[index_[i]].box);
-      centroids.grow(prims[index_[i]].centroid);
-    }
-    Node& node = nodes_[task.node];
-    for (int k = 0; k < 3; ++k) {
-      node.lo[k] = bounds.lo[k];
-      node.hi[k] = bounds.hi[k];
-    }
-    stats_.depth = std::max(stats_.depth, task.depth);
-    const uint32_t count = task.end - task.begin;
-    auto make_leaf = [&] {
-      nodes_[task.node].first = task.begin;
-      nodes_[task.node].count = count;
+// Splits one node's triangles, or makes it a leaf. Writes nodes[task.slot]; for a split,
+// appends the pair of children to `nodes` and returns their tasks.
+class Splitter {
+ public:
+  explicit Splitter(std::vector<Prim>& prims) : prims_(prims) {}
+
+  template <class Nodes>
+  bool split(const Task& t, Nodes& nodes, Task& left, Task& right) {
+    const uint32_t count = t.end - t.begin;
+    auto leaf = [&] {
+      set_box(nodes[t.slot], t.box);
+      nodes[t.slot].first = t.begin;
+      nodes[t.slot].count = count;
+      return false;
     };
-    if (count <= 1) {
-      make_leaf();
-      continue;
-    }
+    if (count <= 1) return leaf();
 
-    // Binned SAH: on each axis, drop the centroids into kBins bins, then sweep the bins from
-    // both ends to price every one of the kBins - 1 planes between them.
-    float best_cost = kInf;
-    int best_axis = -1, best_plane = 0;
-    for (int axis = 0; axis < 3; ++axis) {
-      const float lo = centroids.lo[axis], extent = centroids.hi[axis] - lo;
-      if (!(extent > 0.0f)) continue;
-      const float scale = kBins / extent;
-      Box bin_box[kBins];
-      uint32_t bin_count[kBins] = {};
-      for (uint32_t i = task.begin; i < task.end; ++i) {
-        const Prim& p = prims[index_[i]];
-        const int b = std::min(kBins - 1, static_cast<int>((p.centroid[axis] - lo) * scale));
-        bin_box[b].grow(p.box);
-        ++bin_count[b];
+    uint32_t mid = t.begin;
+    Box lbox, rbox, lc, rc;
+    if (t.depth >= kMedianDepth) {
+      if (count <= kMaxLeaf) return leaf();
+      median(t, mid, lbox, lc, rbox, rc);
+    } else if (!sah(t, mid, lbox, lc, rbox, rc)) {
+      if (mid == kLeafMarker) return leaf();
+      median(t, mid, lbox, lc, rbox, rc);  // no plane separates the centroids
+    }
+    const auto l = static_cast<uint32_t>(nodes.size());
+    nodes.emplace_back();
+    nodes.emplace_back();
+    set_box(nodes[t.slot], t.box);
+    nodes[t.slot].first = l;
+    nodes[t.slot].count = 0;
+    left = {l, t.begin, mid, lbox, lc, t.depth + 1};
+    right = {l + 1, mid, t.end, rbox, rc, t.depth + 1};
+    return true;
+  }
+
+  static constexpr uint32_t kLeafMarker = 0xFFFFFFFFu;
+
+ private:
+  static constexpr int kBins = 16;
+
+  static void set_box(BinNode& n, const Box& b) {
+    for (int k = 0; k < 3; ++k) {
+      n.lo[k] = b.lo[k];
+      n.hi[k] = b.hi[k];
+    }
+  }
+
+  // Binned SAH on all three axes in one pass. True with a split (mid, child bounds); false
+  // with mid = kLeafMarker when a leaf is cheaper, or mid = begin when no plane separates the
+  // centroids (the caller then splits at the median).
+  bool sah(const Task& t, uint32_t& mid, Box& lbox, Box& lc, Box& rbox, Box& rc) {
+    const uint32_t count = t.end - t.begin;
+    struct Bin {
+      Box box, cbox;
+      uint32_t n = 0;
+    };
+    Bin bins[3][kBins];
+    glm::vec3 scale;
+    const glm::vec3 clo = t.cbox.lo;
+    for (int k = 0; k < 3; ++k) {
+      const float extent = t.cbox.hi[k] - clo[k];
+      scale[k] = extent > 0.0f ? kBins * (1.0f - 1e-6f) / extent : 0.0f;
+    }
+    for (uint32_t i = t.begin; i < t.end; ++i) {
+      const Prim& p = prims_[i];
+      const glm::vec3 c = p.c2();
+      for (int k = 0; k < 3; ++k) {
+        const int b = std::min(kBins - 1, static_cast<int>((c[k] - clo[k]) * scale[k]));
+        Bin& bin = bins[k][b];
+        bin.box.lo = glm::min(bin.box.lo, p.lo);
+        bin.box.hi = glm::max(bin.box.hi, p.hi);
+        bin.cbox.grow(c);
+        ++bin.n;
       }
+    }
+    float best = kInf;
+    int best_axis = -1, best_plane = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (scale[k] == 0.0f) continue;
       float right_area[kBins];
-      uint32_t right_count[kBins];
       Box acc;
-      uint32_t cnt = 0;
+      uint32_t n = 0;
+      uint32_t right_n[kBins];
       for (int b = kBins - 1; b > 0; --b) {
-        acc.grow(bin_box[b]);
-        cnt += bin_count[b];
+        acc.grow(bins[k][b].box);
+        n += bins[k][b].n;
         right_area[b] = acc.area();
-        right_count[b] = cnt;
+        right_n[b] = n;
       }
       acc = Box{};
-      cnt = 0;
+      n = 0;
       for (int b = 0; b < kBins - 1; ++b) {
-        acc.grow(bin_box[b]);
-        cnt += bin_count[b];
-        if (cnt == 0 || right_count[b + 1] == 0) continue;
-        const float cost = acc.area() * cnt + right_area[b + 1] * right_count[b + 1];
-        if (cost < best_cost) {
-          best_cost = cost;
-          best_axis = axis;
+        acc.grow(bins[k][b].box);
+        n += bins[k][b].n;
+        if (n == 0 || right_n[b + 1] == 0) continue;
+        const float cost = acc.area() * n + right_area[b + 1] * right_n[b + 1];
+        if (cost < best) {
+          best = cost;
+          best_axis = k;
           best_plane = b + 1;
         }
       }
     }
-    const float leaf_cost = kTriCost * count;
-    const float split_cost = kNodeCost + kTriCost * best_cost / bounds.area();
-    if (best_axis < 0 || (count <= kMaxLeaf && split_cost >= leaf_cost)) {
-      if (best_axis < 0 && count > kMaxLeaf) {
-        // All centroids coincide: split the list in half, there is nothing better.
-        best_axis = 0;
-      } else {
-        make_leaf();
-        continue;
-      }
+    if (best_axis < 0) {
+      mid = count <= kHardLeaf ? kLeafMarker : t.begin;
+      return false;
     }
-    uint32_t mid;
-    if (task.depth >= kMedianDepth) {
-      // Deep in the tree (clustered triangles): a median split on the longest axis bounds the
-      // depth of what remains by log2(count), so the traversal stack can never overflow.
-      const glm::vec3 ext = centroids.hi - centroids.lo;
-      const int axis = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
-      mid = task.begin + count / 2;
-      std::nth_element(index_.begin() + task.begin, index_.begin() + mid, index_.begin() + task.end,
-                       [&](uint32_t a, uint32_t b) { return prims[a].centroid[axis] < prims[b].centroid[axis]; });
-    } else if (best_cost < kInf) {
-      const float lo = centroids.lo[best_axis];
-      const float scale = kBins / (centroids.hi[best_axis] - lo);
-      auto* first = index_.data() + task.begin;
-      auto* last = index_.data() + task.end;
-      mid = task.begin + static_cast<uint32_t>(
-                             std::partition(first, last, [&](uint32_t t) {
-                               const int b = std::min(kBins - 1, static_cast<int>((prims[t].centroid[best_axis] - lo) * scale));
-                               return b < best_plane;
-                             }) - first);
-    } else {
-      mid = task.begin + count / 2;
+    const float area = t.box.area();
+    const float split_cost = kNodeCost + kTriCost * best / std::max(area, 1e-30f);
+    if (count <= kMaxLeaf && split_cost >= kTriCost * count) {
+      mid = kLeafMarker;
+      return false;
     }
-    const auto left = static_cast<uint32_t>(nodes_.size());
-    nodes_.push_back({});
-    nodes_.push_back({});
-    nodes_[task.node].first = left;
-    nodes_[task.node].count = 0;
-    stack.push_back({left + 1, mid, task.end, task.depth + 1});
-    stack.push_back({left, task.begin, mid, task.depth + 1});
+    const int k = best_axis;
+    const float lo = clo[k], sc = scale[k];
+    Prim* first = prims_.data() + t.begin;
+    Prim* last = prims_.data() + t.end;
+    Prim* m = std::partition(first, last, [&](const Prim& p) {
+      return std::min(kBins - 1, static_cast<int>((p.c2()[k] - lo) * sc)) < best_plane;
+    });
+    mid = t.begin + static_cast<uint32_t>(m - first);
+    for (int b = 0; b < kBins; ++b) {
+      Box& box = b < best_plane ? lbox : rbox;
+      Box& cb = b < best_plane ? lc : rc;
+      box.grow(bins[k][b].box);
+      cb.grow(bins[k][b].cbox);
+    }
+    return true;
   }
 
-  tris_.resize(n);
-  for (uint32_t i = 0; i < n; ++i) {
-    const uint32_t t = index_[i];
-    const glm::vec3 a(scene.vertex(t, 0)), b(scene.vertex(t, 1)), c(scene.vertex(t, 2));
-    tris_[i] = {a, b - a, c - a};
+  // Half the triangles each way along the longest centroid axis.
+  void median(const Task& t, uint32_t& mid, Box& lbox, Box& lc, Box& rbox, Box& rc) {
+    const glm::vec3 ext = t.cbox.hi - t.cbox.lo;
+    const int k = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
+    mid = t.begin + (t.end - t.begin) / 2;
+    std::nth_element(prims_.begin() + t.begin, prims_.begin() + mid, prims_.begin() + t.end,
+                     [&](const Prim& a, const Prim& b) {
+                       const float ca = a.c2()[k], cb = b.c2()[k];
+                       return ca < cb || (ca == cb && a.id < b.id);
+                     });
+    for (uint32_t i = t.begin; i < t.end; ++i) {
+      const Prim& p = prims_[i];
+      Box& box = i < mid ? lbox : rbox;
+      Box& cb = i < mid ? lc : rc;
+      box.lo = glm::min(box.lo, p.lo);
+      box.hi = glm::max(box.hi, p.hi);
+      cb.grow(p.c2());
+    }
   }
-  stats_.nodes = nodes_.size();
-  for (const auto& nd : nodes_) stats_.leaves += nd.count > 0;
-  stats_.bytes = nodes_.size() * sizeof(Node) + tris_.size() * sizeof(Tri) + index_.size() * sizeof(uint32_t);
-}
 
-namespace {
-
-struct FastRay {
-  glm::vec3 o, d, inv;
+  std::vector<Prim>& prims_;
 };
 
-// The slab test: the entry distance of the ray into the box, or infinity for a miss.
-inline float slab(const Bvh::Node& n, const FastRay& r, float t_max) {
-  const float tx0 = (n.lo[0] - r.o.x) * r.inv.x, tx1 = (n.hi[0] - r.o.x) * r.inv.x;
-  const float ty0 = (n.lo[1] - r.o.y) * r.inv.y, ty1 = (n.hi[1] - r.o.y) * r.inv.y;
-  const float tz0 = (n.lo[2] - r.o.z) * r.inv.z, tz1 = (n.hi[2] - r.o.z) * r.inv.z;
-  const float t_near = std::max(std::max(std::min(tx0, tx1), std::min(ty0, ty1)), std::max(std::min(tz0, tz1), 0.0f));
-  const float t_far = std::min(std::min(std::max(tx0, tx1), std::max(ty0, ty1)), std::min(std::max(tz0, tz1), t_max));
-  return t_near <= t_far ? t_near : kInf;
+template <class Nodes>
+void build_serial(Splitter& splitter, Nodes& nodes, const Task& root) {
+  std::vector<Task> stack{root};
+  while (!stack.empty()) {
+    const Task t = stack.back();
+    stack.pop_back();
+    Task l, r;
+    if (splitter.split(t, nodes, l, r)) {
+      stack.push_back(r);
+      stack.push_back(l);
+    }
+  }
 }
 
-// Moller-Trumbore in float, with the barycentric bounds widened by a hair: a ray through a
-// shared edge then hits both triangles rather than neither, so no pixel sees through a closed
-// mesh. The tracer recomputes the chosen hit exactly with the stage's own test.
-inline bool hit_triangle(const Bvh::Tri& tri, const FastRay& r, float t_max, float& t, float& u, float& v) {
-  constexpr float kSlack = 1e-6f;
-  const glm::vec3 p = glm::cross(r.d, tri.e2);
-  const float det = glm::dot(tri.e1, p);
-  if (det == 0.0f) return false;
-  const float inv = 1.0f / det;
-  const glm::vec3 s = r.o - tri.v0;
-  u = glm::dot(s, p) * inv;
-  if (u < -kSlack || u > 1.0f + kSlack) return false;
-  const glm::vec3 q = glm::cross(s, tri.e1);
-  v = glm::dot(r.d, q) * inv;
-  if (v < -kSlack || u + v > 1.0f + kSlack) return false;
-  t = glm::dot(tri.e2, q) * inv;
-  return t > 0.0f && t < t_max;
+template <class F>
+void parallel_or_serial(int threads, size_t n, size_t grain, const F& f) {
+  if (threads == 1) {
+    f(size_t{0}, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain),
+                    [&](const tbb::blocked_range<size_t>& r) { f(r.begin(), r.end()); });
 }
+
 
 }  // namespace
 
-template <bool kAnyOrder, class OnHit>
-void Bvh::traverse(const RayQuery& query, float t_max, TraversalCounts& counts, OnHit&& on_hit) const {
-  if (nodes_.empty()) return;
-  FastRay r;
-  r.o = glm::vec3(query.ray.origin);
-  r.d = glm::vec3(query.ray.direction);
-  r.inv = 1.0f / r.d;  // +-infinity for a zero component: the slab test copes
-  uint32_t stack[128];  // depth <= kMedianDepth + log2(n) < 128
-  int top = 0;
-  uint64_t nodes = 1, tests = 0;
-  if (slab(nodes_[0], r, t_max) == kInf) {
-    counts.nodes += 1;
-    return;
+Bvh::Bvh(const Scene& scene, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  if (threads > 0) {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { build(scene, threads); });
+  } else {
+    build(scene, 0);
   }
-  uint32_t current = 0;
-  for (;;) {
-    const Node& n = nodes_[current];
-    if (n.count > 0) {
-      for (uint32_t i = n.first; i < n.first + n.count; ++i) {
-        float t, u, v;
-        ++tests;
-        if (hit_triangle(tris_[i], r, t_max, t, u, v)) {
-          if (!on_hit(i, t, u, v, t_max)) {
-            counts.nodes += nodes;
-            counts.triangles += tests;
-            return;
+  stats_.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats_.build_threads = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
+}
+
+void Bvh::build(const Scene& scene, int threads) {
+  const auto n = static_cast<uint32_t>(scene.triangles.size());
+  if (n == 0) return;
+  std::vector<Prim> prims(n);
+  parallel_or_serial(threads, n, 16384, [&](size_t b, size_t e) {
+    for (size_t t = b; t < e; ++t) {
+      Prim& p = prims[t];
+      Vec3 lo = scene.vertex(uint32_t(t), 0), hi = lo;
+      for (int k = 1; k < 3; ++k) {
+        lo = glm::min(lo, scene.vertex(uint32_t(t), k));
+        hi = glm::max(hi, scene.vertex(uint32_t(t), k));
+      }
+      for (int k = 0; k < 3; ++k) {
+        p.lo[k] = round_down(lo[k]);
+        p.hi[k] = round_up(hi[k]);
+      }
+      p.id = uint32_t(t);
+      p.pad = 0;
+    }
+  });
+  Task root{0, 0, n, {}, {}, 0};
+  for (const Prim& p : prims) {
+    root.box.lo = glm::min(root.box.lo, p.lo);
+    root.box.hi = glm::max(root.box.hi, p.hi);
+    root.cbox.grow(p.c2());
+  }
+  scene_scale_ = std::max({std::abs(root.box.lo.x), std::abs(root.box.lo.y), std::abs(root.box.lo.z),
+                           std::abs(root.box.hi.x), std::abs(root.box.hi.y), std::abs(root.box.hi.z)});
+
+  // 1. The binary tree. Its top, serially, down to subtrees small enough for one task each;
+  // then those subtrees in parallel, each into its own array; then the arrays appended in
+  // order. The tree is the same whatever the number of threads.
+  Splitter splitter(prims);
+  std::vector<BinNode> bin;
+  bin.reserve(2 * size_t(n));
+  bin.emplace_back();
+  std::vector<Task> jobs, pending{root};
+  while (!pending.empty()) {
+    const Task t = pending.back();
+    pending.pop_back();
+    if (t.end - t.begin < kParallelGrain) {
+      jobs.push_back(t);
+      continue;
+    }
+    Task l, r;
+    if (splitter.split(t, bin, l, r)) {
+      pending.push_back(r);
+      pending.push_back(l);
+    }
+  }
+  std::sort(jobs.begin(), jobs.end(), [](const Task& a, const Task& b) { return a.begin < b.begin; });
+  std::vector<std::vector<BinNode>> local(jobs.size());
+  auto build_job = [&](size_t j) {
+    Splitter s(prims);
+    local[j].reserve(2 * size_t(jobs[j].end - jobs[j].begin));
+    local[j].emplace_back();
+    Task t = jobs[j];
+    t.slot = 0;
+    build_serial(s, local[j], t);
+  };
+  if (threads == 1) {
+    for (size_t j = 0; j < jobs.size(); ++j) build_job(j);
+  } else {
+    tbb::parallel_for(size_t{0}, jobs.size(), build_job);
+  }
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    // local[j][0] goes to the job's slot; local[j][i >= 1] to offset + i - 1.
+    const auto offset = static_cast<uint32_t>(bin.size());
+    auto fix = [&](BinNode nd) {
+      if (nd.count == 0) nd.first = offset + nd.first - 1;
+      return nd;
+    };
+    bin[jobs[j].slot] = fix(local[j][0]);
+    for (size_t i = 1; i < local[j].size(); ++i) bin.push_back(fix(local[j][i]));
+    std::vector<BinNode>().swap(local[j]);
+  }
+
+  // The binary tree's SAH cost, for the statistics.
+  auto area = [](const BinNode& nd) {
+    Box b;
+    b.lo = glm::vec3(nd.lo[0], nd.lo[1], nd.lo[2]);
+    b.hi = glm::vec3(nd.hi[0], nd.hi[1], nd.hi[2]);
+    return b.area();
+  };
+  {
+    const double root_area = std::max(area(bin[0]), 1e-30f);
+    double cost = 0.0;
+    for (const BinNode& nd : bin) cost += area(nd) / root_area * (nd.count ? kTriCost * nd.count : kNodeCost);
+    stats_.sah_cost = cost;
+  }
+
+  // 2. Collapse into 4-wide nodes: a node takes its two children, then keeps replacing the
+  // interior child of largest surface area by that child's two children, up to four.
+  nodes_.clear();
+  nodes_.reserve(bin.size() / 2 + 1);
+  struct Pending4 {
+    uint32_t node4, bin;
+    int depth;
+  };
+  std::vector<Pending4> todo{{0, 0, 0}};
+  nodes_.emplace_back();
+  while (!todo.empty()) {
+    const Pending4 p = todo.back();
+    todo.pop_back();
+    stats_.depth = std::max(stats_.depth, p.depth);
+    uint32_t kids[4];
+    int k = 0;
+    if (bin[p.bin].count > 0) {
+      kids[k++] = p.bin;  // a tree that is a single leaf: a root with one child
+    } else {
+      kids[k++] = bin[p.bin].first;
+      kids[k++] = bin[p.bin].first + 1;
+      while (k < 4) {
+        int widest = -1;
+        float widest_area = -1.0f;
+        for (int i = 0; i < k; ++i) {
+          if (bin[kids[i]].count == 0 && area(bin[kids[i]]) > widest_area) {
+            widest_area = area(bin[kids[i]]);
+            widest = i;
           }
         }
+        if (widest < 0) break;
+        const uint32_t split = kids[widest];
+        kids[widest] = bin[split].first;
+        kids[k++] = bin[split].first + 1;
       }
-      if (top == 0) break;
-      current = stack[--top];
-      continue;
     }
-    const uint32_t left = n.first, right = n.first + 1;
-    float dl = slab(nodes_[left], r, t_max);
-    float dr = slab(nodes_[right], r, t_max);
-    nodes += 2;
-    if (dl == kInf && dr == kInf) {
-      if (top == 0) break;
-      current = stack[--top];
-      continue;
+    Node4 out;
+    for (int i = 0; i < 4; ++i) {
+      out.lo_x[i] = out.lo_y[i] = out.lo_z[i] = kInf;  // an empty slot: no ray meets it
+      out.hi_x[i] = out.hi_y[i] = out.hi_z[i] = -kInf;
+      out.child[i] = 0;
     }
-    uint32_t near = left, far = right;
-    if (dr < dl) {
-      std::swap(near, far);
-      std::swap(dl, dr);
+    out.used = static_cast<uint8_t>(k);
+    for (int i = 0; i < k; ++i) {
+      const BinNode& c = bin[kids[i]];
+      out.lo_x[i] = c.lo[0];
+      out.lo_y[i] = c.lo[1];
+      out.lo_z[i] = c.lo[2];
+      out.hi_x[i] = c.hi[0];
+      out.hi_y[i] = c.hi[1];
+      out.hi_z[i] = c.hi[2];
+      if (c.count > 0) {
+        out.child[i] = kLeafBit | (c.first << kCountBits) | (c.count - 1);
+        ++stats_.leaves;
+        stats_.largest_leaf = std::max<size_t>(stats_.largest_leaf, c.count);
+      } else {
+        out.child[i] = static_cast<uint32_t>(nodes_.size());
+        nodes_.emplace_back();
+        todo.push_back({out.child[i], kids[i], p.depth + 1});
+      }
     }
-    current = near;
-    if (dr != kInf) stack[top++] = far;
+    nodes_[p.node4] = out;
   }
-  counts.nodes += nodes;
-  counts.triangles += tests;
+  nodes_.shrink_to_fit();
+  std::vector<BinNode>().swap(bin);
+
+  index_.resize(n);
+  tris_.resize(n);
+  parallel_or_serial(threads, n, 16384, [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) {
+      const uint32_t t = prims[i].id;
+      index_[i] = t;
+      tris_[i] = {scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2)};
+    }
+  });
+  stats_.nodes = nodes_.size();
+  stats_.bytes = nodes_.capacity() * sizeof(Node4) + tris_.capacity() * sizeof(Tri) +
+                 index_.capacity() * sizeof(uint32_t);
+}
+
+// The ray as the boxes see it: float, widened by `pad` (a bound on the float rounding of the
+// ray and the planes), folded into the origin: near planes use o -+ pad, far ones o +- pad.
+// Which plane of each axis is near depends on the direction's signs, its octant: the
+// traversal is compiled once per octant, so that choice costs nothing per box.
+struct Bvh::BoxRay {
+  // Each value four times over, so that the loop over a node's four boxes reads them as it
+  // reads the boxes (the compiler can then test the four at once).
+  alignas(16) float inv[3][4];
+  alignas(16) float o_near[3][4];
+  alignas(16) float o_far[3][4];
+  float pad;
+  int octant;  // bit k set: direction k negative
+};
+
+namespace {
+
+Bvh::BoxRay make_box_ray(const Ray& r, float scene_scale) {
+  Bvh::BoxRay b;
+  const double size = std::max({std::abs(r.origin.x), std::abs(r.origin.y), std::abs(r.origin.z)});
+  b.pad = 1e-6f * (static_cast<float>(size) + scene_scale) + 1e-30f;
+  b.octant = 0;
+  for (int k = 0; k < 3; ++k) {
+    float d = static_cast<float>(r.direction[k]);
+    if (std::abs(d) < 1e-20f) d = std::copysign(1e-20f, d);
+    const float inv = 1.0f / d;
+    const float o = static_cast<float>(r.origin[k]);
+    const bool neg = std::signbit(d);
+    for (int i = 0; i < 4; ++i) {
+      b.inv[k][i] = inv;
+      b.o_near[k][i] = neg ? o - b.pad : o + b.pad;
+      b.o_far[k][i] = neg ? o + b.pad : o - b.pad;
+    }
+    b.octant |= neg << k;
+  }
+  return b;
+}
+
+// The slab test of the ray against the four boxes of a node, written as a loop over the four
+// (the compiler may run the four at once): which ones it meets before `limit` (bit i for
+// box i) and their entry distances.
+template <int kOctant>
+__attribute__((noinline)) unsigned slab4(const Bvh::Node4& n, const Bvh::BoxRay& r, float limit, float* __restrict t_entry) {
+  constexpr bool nx = kOctant & 1, ny = kOctant & 2, nz = kOctant & 4;
+  const float* near_x = nx ? n.hi_x : n.lo_x;
+  const float* far_x = nx ? n.lo_x : n.hi_x;
+  const float* near_y = ny ? n.hi_y : n.lo_y;
+  const float* far_y = ny ? n.lo_y : n.hi_y;
+  const float* near_z = nz ? n.hi_z : n.lo_z;
+  const float* far_z = nz ? n.lo_z : n.hi_z;
+  float t_exit[4];
+  for (int i = 0; i < 4; ++i) {
+    const float tx0 = (near_x[i] - r.o_near[0][i]) * r.inv[0][i];
+    const float ty0 = (near_y[i] - r.o_near[1][i]) * r.inv[1][i];
+    const float tz0 = (near_z[i] - r.o_near[2][i]) * r.inv[2][i];
+    const float tx1 = (far_x[i] - r.o_far[0][i]) * r.inv[0][i];
+    const float ty1 = (far_y[i] - r.o_far[1][i]) * r.inv[1][i];
+    const float tz1 = (far_z[i] - r.o_far[2][i]) * r.inv[2][i];
+    t_entry[i] = std::max(std::max(tx0, ty0), std::max(tz0, 0.0f));
+    t_exit[i] = std::min(std::min(tx1, ty1), std::min(tz1, limit));
+  }
+  unsigned mask = 0;
+  for (int i = 0; i < 4; ++i) mask |= unsigned(t_entry[i] <= t_exit[i]) << i;
+  return mask;
+}
+
+// The float distance beyond which no box can hold a hit nearer than `t` (a double).
+inline float box_limit(double t, float pad) {
+  if (!(t < std::numeric_limits<double>::max())) return kInf;
+  return static_cast<float>(t) * (1.0f + 1e-6f) + 2.0f * pad;
+}
+
+// Steps 1 and 2 of the engine's frame test (geometry/triangle_frame.cpp), inline: the x row,
+// then the y row, rejecting a triangle wholly on one side. Survivors go to the engine's
+// intersect_triangle_in_frame with the same transformed corners intersect_triangle_frame
+// would give it, so the result is bit for bit the engine's.
+struct FrameRows {
+  double m[12];
+  explicit FrameRows(const Frame& f) {
+    for (int i = 0; i < 12; ++i) m[i] = f.elements()[i];
+  }
+  double row(int r, const Vec3& p) const {
+    return m[r * 4 + 0] * p.x + m[r * 4 + 1] * p.y + m[r * 4 + 2] * p.z + m[r * 4 + 3];
+  }
+};
+
+inline bool all_one_side(double p, double q, double r) {
+  return (p > 0.0 && q > 0.0 && r > 0.0) || (p < 0.0 && q < 0.0 && r < 0.0);
+}
+
+inline std::optional<TriangleHit> frame_test(const FrameRows& f, const Bvh::Tri& t) {
+  const double ax = f.row(0, t.a), bx = f.row(0, t.b), cx = f.row(0, t.c);
+  if (all_one_side(ax, bx, cx)) return std::nullopt;
+  const double ay = f.row(1, t.a), by = f.row(1, t.b), cy = f.row(1, t.c);
+  if (all_one_side(ay, by, cy)) return std::nullopt;
+  return intersect_triangle_in_frame({ax, ay, f.row(2, t.a)}, {bx, by, f.row(2, t.b)},
+                                     {cx, cy, f.row(2, t.c)});
+}
+
+
+}  // namespace
+
+template <int kOctant, class OnHit>
+void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max, TraversalCounts& counts,
+                          OnHit& on_hit) const {
+  const FrameRows frame(query.frame);
+  double limit_d = t_max;
+  float limit = box_limit(limit_d, r.pad);
+  // A stack entry: a child reference (node or leaf, see Node4::child) and the distance at
+  // which the ray enters its box.
+  struct Entry {
+    uint32_t ref;
+    float t;
+  };
+  Entry stack[kStackSize];
+  int top = 0;
+  uint64_t visited = 0, tested = 0;
+  uint32_t current = 0;
+  for (;;) {
+    if (!(current & kLeafBit)) {
+      const Node4& n = nodes_[current];
+      float t[4];
+      unsigned mask = slab4<kOctant>(n, r, limit, t);
+      visited += n.used;
+      if (mask != 0) {
+        // The children met, nearest first: the nearest becomes current, the others are
+        // pushed farthest first. One or two children met are the common cases.
+        const int i0 = __builtin_ctz(mask);
+        mask &= mask - 1;
+        if (mask == 0) {
+          current = n.child[i0];
+          continue;
+        }
+        const int i1 = __builtin_ctz(mask);
+        mask &= mask - 1;
+        if (mask == 0) {
+          const bool swap = t[i1] < t[i0];
+          const int near = swap ? i1 : i0, far = swap ? i0 : i1;
+          stack[top++] = {n.child[far], t[far]};
+          current = n.child[near];
+          continue;
+        }
+        Entry hit[4] = {{n.child[i0], t[i0]}, {n.child[i1], t[i1]}};
+        int k = 2;
+        if (hit[1].t < hit[0].t) std::swap(hit[0], hit[1]);
+        while (mask) {
+          const int i = __builtin_ctz(mask);
+          mask &= mask - 1;
+          const Entry e{n.child[i], t[i]};
+          int j = k++;
+          for (; j > 0 && hit[j - 1].t > e.t; --j) hit[j] = hit[j - 1];
+          hit[j] = e;
+        }
+        for (int j = k - 1; j > 0; --j) stack[top++] = hit[j];
+        current = hit[0].ref;
+        continue;
+      }
+    } else {
+      const uint32_t first = (current & ~kLeafBit) >> kCountBits;
+      const uint32_t count = (current & kCountMask) + 1;
+      const uint32_t end = first + count;
+      tested += count;
+      for (uint32_t i = first; i < end; ++i) {
+        if (auto h = frame_test(frame, tris_[i])) {
+          if (!on_hit(i, *h, limit_d)) {
+            counts.nodes += visited;
+            counts.triangles += tested - (end - i - 1);
+            return;
+          }
+          limit = box_limit(limit_d, r.pad);
+        }
+      }
+    }
+    // Pop the next node or leaf that still begins before the nearest hit.
+    for (;;) {
+      if (top == 0) {
+        counts.nodes += visited;
+        counts.triangles += tested;
+        return;
+      }
+      const Entry e = stack[--top];
+      if (e.t <= limit) {
+        current = e.ref;
+        break;
+      }
+    }
+  }
+}
+
+template <class OnHit>
+void Bvh::traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const {
+  if (nodes_.empty()) return;
+  const BoxRay r = make_box_ray(query.ray, scene_scale_);
+  switch (r.octant) {
+    case 0: return traverse_octant<0>(query, r, t_max, counts, on_hit);
+    case 1: return traverse_octant<1>(query, r, t_max, counts, on_hit);
+    case 2: return traverse_octant<2>(query, r, t_max, counts, on_hit);
+    case 3: return traverse_octant<3>(query, r, t_max, counts, on_hit);
+    case 4: return traverse_octant<4>(query, r, t_max, counts, on_hit);
+    case 5: return traverse_octant<5>(query, r, t_max, counts, on_hit);
+    case 6: return traverse_octant<6>(query, r, t_max, counts, on_hit);
+    default: return traverse_octant<7>(query, r, t_max, counts, on_hit);
+  }
 }
 
 std::optional<Hit> Bvh::nearest(const RayQuery& query, TraversalCounts& counts,
                                 TraversalObserver* observer) const {
   std::optional<Hit> best;
-  const float t_max = query.t_max == std::numeric_limits<double>::infinity() ? kInf : float(query.t_max);
   const uint64_t before = counts.triangles;
-  traverse<false>(query, t_max, counts, [&](uint32_t i, float t, float u, float v, float& limit) {
-    // Ties at equal distance go to the lower scene index, as in brute force.
-    if (t < limit || (best && t == limit && index_[i] < best->triangle)) {
-      limit = t;
-      best = Hit{t, u, v, index_[i]};
+  traverse(query, query.t_max, counts, [&](uint32_t i, const TriangleHit& h, double& limit) {
+    // As brute force: strictly nearer wins; of two at the same distance, the lower scene index.
+    const uint32_t tri = index_[i];
+    if (h.t < limit || (best && h.t == limit && tri < best->triangle)) {
+      limit = h.t;
+      best = Hit{h.t, h.u, h.v, tri};
     }
     return true;
   });
@@ -292,10 +674,11 @@ std::optional<Hit> Bvh::nearest(const RayQuery& query, TraversalCounts& counts,
 
 void Bvh::all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,
                    TraversalCounts& counts, TraversalObserver* observer) const {
-  const float t_max = query.t_max == std::numeric_limits<double>::infinity() ? kInf : float(query.t_max);
   const uint64_t before = counts.triangles;
-  traverse<true>(query, t_max, counts, [&](uint32_t i, float t, float u, float v, float&) {
-    return visit(Hit{t, u, v, index_[i]});
+  const double t_max = query.t_max;
+  traverse(query, t_max, counts, [&](uint32_t i, const TriangleHit& h, double&) {
+    if (!(h.t < t_max)) return true;
+    return visit(Hit{h.t, h.u, h.v, index_[i]});
   });
   if (observer) observer->triangles_tested(static_cast<uint32_t>(counts.triangles - before));
 }

@@ -1,41 +1,83 @@
 #pragma once
 // A bounding volume hierarchy of axis-aligned boxes, built with the surface area heuristic
 // (SAH) over binned centroids: the engine's default for final renders (lesson 7, "what a SAH
-// BVH does differently"). Where the sphere tree cuts space into fixed octants, the BVH cuts
-// the triangle list where the expected cost of a ray is least:
+// BVH does differently"). Where the sphere tree cuts space into fixed octants around a centre,
+// the BVH cuts the triangle list where the expected cost of a ray is least:
 //     cost(split) = C_node + (A_left / A) N_left C_tri + (A_right / A) N_right C_tri,
-// A the surface areas of the boxes (the chance that a ray through the parent hits a child).
+// A the surface areas of the boxes (the chance that a ray through the parent box also passes
+// through a child's), N the triangle counts; a node becomes a leaf when no split is cheaper
+// than testing its triangles.
 //
-// Memory is laid out for speed: 32-byte nodes (two per cache line), children side by side,
-// triangles copied in leaf order as (v0, e1, e2) in float so a leaf's triangles are
-// contiguous. Traversal is scalar, single ray, nearest child first, with a small stack.
-#include <glm/vec3.hpp>
+// Layout, for speed with one ray at a time and no SIMD:
+//   - 32-byte nodes (box in float, rounded outwards; child index or first triangle; count);
+//     the two children of a node sit side by side in one 64-byte cache line;
+//   - the triangles' corners copied in leaf order, in double, so a leaf is one contiguous run
+//     and no index is followed until a hit is found.
+// Traversal: the ray's near and far slab planes are chosen once per ray from its direction
+// signs; at each node both children are tested and the nearer entered first, the other
+// pushed with its entry distance, and popped nodes that begin beyond the nearest hit so far
+// are skipped.
+//
+// Exactness: the boxes only decide which triangles are tested, and they are conservative
+// (rounded outwards, and widened per ray by a bound on the float error). Each triangle is
+// tested with the engine's own double-precision test in the ray's frame (SPEC 3,
+// geometry/triangle_frame.hpp), on the same corners in the same order as brute force, so the
+// BVH returns exactly what brute force returns (same triangle, same distance bits, the lower
+// index of two at equal distance) and inherits the test's tie rule: no cracks at shared edges.
+#include <cstddef>
+#include <cstdint>
+#include <new>
 #include <vector>
 
 #include "accel/accelerator.hpp"
 
 namespace raystep {
 
+// Gives the node array 64-byte alignment, so that each pair of children fills one cache line.
+template <class T, size_t kAlign>
+struct AlignedAllocator {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = AlignedAllocator<U, kAlign>;
+  };
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U, kAlign>&) {}
+  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign))); }
+  void deallocate(T* p, size_t) { ::operator delete(p, std::align_val_t(kAlign)); }
+  friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) { return true; }
+};
+
 struct BvhStats {
   size_t nodes = 0, leaves = 0;
   int depth = 0;
   double build_seconds = 0.0;
-  size_t bytes = 0;  // nodes + triangle copies + index
+  size_t bytes = 0;           // nodes + triangle copies + index
+  size_t largest_leaf = 0;    // triangles in the fullest leaf
+  double sah_cost = 0.0;      // the tree's SAH cost, in triangle tests per ray through the root
+  int build_threads = 1;      // threads the build used
 };
 
 class Bvh final : public Accelerator {
  public:
-  struct alignas(32) Node {
-    float lo[3];
-    uint32_t first;  // interior: index of the left child (the right is first + 1); leaf: first triangle
-    float hi[3];
-    uint32_t count;  // 0 for an interior node; else the number of triangles in the leaf
+  // Four children per node, their boxes side by side (structure of arrays), so one visit
+  // tests four boxes in one loop. A child is an interior node (count 0: child is its index
+  // in nodes()) or a leaf (child is its first triangle in leaf order, count how many); an
+  // unused slot has an empty box (lo = +inf, hi = -inf) that no ray meets.
+  struct alignas(64) Node4 {
+    float lo_x[4], hi_x[4], lo_y[4], hi_y[4], lo_z[4], hi_z[4];
+    uint32_t child[4];  // a node's index, or a leaf: 1 << 31 | first triangle << 4 | (count - 1)
+    uint8_t used;       // slots in use, 1 to 4
   };
+  struct BoxRay;  // the ray as the boxes see it (bvh.cpp)
   struct Tri {
-    glm::vec3 v0, e1, e2;  // A, B - A, C - A
+    Vec3 a, b, c;  // the scene's corners, in the scene's order
   };
 
-  explicit Bvh(const Scene& scene);
+  // threads: 0 = as many as TBB gives (the build's top levels split in parallel), 1 = serial.
+  // The tree is the same whatever the number of threads.
+  explicit Bvh(const Scene& scene, int threads = 0);
 
   std::string name() const override { return "bvh"; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
@@ -44,16 +86,24 @@ class Bvh final : public Accelerator {
                 TraversalCounts& counts, TraversalObserver* observer) const override;
 
   const BvhStats& stats() const { return stats_; }
-  const std::vector<Node>& nodes() const { return nodes_; }
+  using NodeArray = std::vector<Node4, AlignedAllocator<Node4, 64>>;
+  // nodes()[0] is the root.
+  const NodeArray& nodes() const { return nodes_; }
+  // Leaf order -> scene triangle.
+  const std::vector<uint32_t>& triangle_order() const { return index_; }
 
  private:
-  void build(const Scene& scene);
-  template <bool kAnyOrder, class OnHit>
-  void traverse(const RayQuery& query, float t_max, TraversalCounts& counts, OnHit&& on_hit) const;
+  void build(const Scene& scene, int threads);
+  template <class OnHit>
+  void traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const;
+  template <int kOctant, class OnHit>
+  void traverse_octant(const RayQuery& query, const BoxRay& ray, double t_max, TraversalCounts& counts,
+                       OnHit& on_hit) const;
 
-  std::vector<Node> nodes_;
+  NodeArray nodes_;
   std::vector<Tri> tris_;
   std::vector<uint32_t> index_;  // leaf order -> scene triangle
+  float scene_scale_ = 0.0f;     // the largest |coordinate| of the scene (for the error bound)
   BvhStats stats_;
 };
 

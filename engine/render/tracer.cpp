@@ -246,14 +246,14 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
     // that the secondary rays leave to it.
     result.local = c * std::max(0.0, 1.0 - sec.kr - sec.kt);
   } else {
-    result.local = local_lighting(ray, hit_in_frame + lift * facing_frame, n_frame, facing_frame,
-                                  point, m, c, id, ctx);
+    result.local = local_lighting(ray, hit_in_frame, hit_in_frame + lift * facing_frame, n_frame,
+                                  facing_frame, point, m, c, id, ctx);
     result.ambient = ambient_term(m, c, scene_.ambient);
   }
   return finish(result.attenuation * (result.local + result.reflected + result.transmitted));
 }
 
-Color Tracer::local_lighting(const RayState& ray, const Vec3& lifted, const Vec3& n,
+Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& lifted, const Vec3& n,
                              const Vec3& facing, const Vec3& world_point, const Material& m,
                              const Color& c, int id, Context& ctx) const {
   Color sum = ambient_term(m, c, scene_.ambient);
@@ -261,10 +261,14 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& lifted, const Vec3
   const bool feelers = at_least(options_.stage, Stage::shadows) && options_.shadows;
   for (size_t j = 0; j < scene_.lights.size(); ++j) {
     const Light& light = scene_.lights[j];
-    const Vec3 to = ray.frame.apply_point(light.position) - lifted;  // both in the ray frame
+    // The light is seen from the surface point itself; only the feeler starts from the point
+    // lifted off the surface, so the offset never changes a lit value.
+    const Vec3 light_in_frame = ray.frame.apply_point(light.position);
+    const Vec3 to = light_in_frame - hit;
     const double distance = glm::length(to);
     if (distance == 0.0) continue;
     const Vec3 l = to / distance;
+    const Vec3 feeler = light_in_frame - lifted;
     LightRecord rec;
     rec.light = static_cast<int>(j);
     rec.distance = distance;
@@ -273,8 +277,9 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& lifted, const Vec3
     // then is a feeler worth sending.
     const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0 && glm::dot(n, l) > 0.0;
     if (lit && feelers) {
-      rec.transmittance = shadow_transmittance(Frame::from_ray(lifted, to) * ray.frame, distance,
-                                               id, ray.generation, &rec.blockers, &rec.feeler, ctx);
+      rec.transmittance = shadow_transmittance(Frame::from_ray(lifted, feeler) * ray.frame,
+                                               glm::length(feeler), id, ray.generation,
+                                               &rec.blockers, &rec.feeler, ctx);
     }
     rec.arriving = lit ? light.intensity * rec.spot * rec.transmittance : Color(0.0);
     const LightTerms terms = light_terms(m, c, n, mirror, l, rec.arriving);

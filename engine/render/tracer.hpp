@@ -70,7 +70,8 @@ class Tracer {
   };
 
   Color trace(const RayState& ray, Context& ctx) const;
-  Color local_lighting(const RayState& ray, const Vec3& point_in_frame, const Vec3& normal_in_frame,
+  Color local_lighting(const RayState& ray, const Vec3& hit_in_frame, const Vec3& lifted_in_frame,
+                       const Vec3& normal_in_frame,
                        const Vec3& geometric_in_frame, const Vec3& world_point, const Material& m,
                        const Color& c, int id, Context& ctx) const;
   Color shadow_transmittance(const Frame& feeler, double distance, int parent, int generation,

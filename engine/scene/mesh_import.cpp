@@ -7,17 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "scene/limits.hpp"
+#include "scene/sandbox.hpp"
 
 namespace raystep {
 
-Mesh import_mesh(const std::string& path, int64_t max_triangles) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a mesh file", "a directory");
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "a mesh file", "no such file");
-
+Mesh import_mesh_in_process(const std::string& path, int64_t max_triangles) {
   Assimp::Importer importer;
   // Lines and points are dropped; a mesh is triangles only.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -80,6 +78,29 @@ Mesh import_mesh(const std::string& path, int64_t max_triangles) {
     mesh.has_normals = usable;
   }
   return mesh;
+}
+
+namespace {
+// assimp's PLY reader never returns on a header that is cut off before "end_header" (found by
+// tests/bad-inputs): check for it here, at once, instead of waiting for the sandbox's timeout.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.rfind("ply", 0) == 0 && head.find("end_header") == std::string::npos) {
+    throw InputError(path, "the header", "a PLY header that ends with \"end_header\"",
+                     "none in the first " + std::to_string(head.size()) + " bytes");
+  }
+}
+}  // namespace
+
+Mesh import_mesh(const std::string& path, int64_t max_triangles) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a mesh file", "a directory");
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "a mesh file", "no such file");
+  check_ply_header(path);
+  return run_sandboxed(path, [&] { return import_mesh_in_process(path, max_triangles); });
 }
 
 }  // namespace raystep

@@ -285,6 +285,16 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
   json doc;
   try {
     doc = json::parse(text);
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double, such as 1e400: nlohmann names the literal, not its
+    // place, so find the literal in the text to give its line and column.
+    const std::string what = e.what();
+    const auto q1 = what.find('\''), q2 = what.rfind('\'');
+    const std::string literal = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+    const size_t at = literal.empty() ? std::string::npos : text.find(literal);
+    throw InputError(file, at == std::string::npos ? "a number" : line_and_column(text, at),
+                     "a number that fits in a double (magnitude below 1.8e308)",
+                     literal.empty() ? what : literal);
   } catch (const json::parse_error& e) {
     // e.what() reads "[json.exception.parse_error.101] parse error at line 3, column 5: ...";
     // keep the explanation after the last ": " and give the place ourselves.
