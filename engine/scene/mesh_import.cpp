@@ -95,12 +95,12 @@ void check_ply_header(const std::string& path) {
 }
 }  // namespace
 
-Mesh import_mesh(const std::string& path, int64_t max_triangles) {
+Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a mesh file", "a directory");
   if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "a mesh file", "no such file");
   check_ply_header(path);
-  return run_sandboxed(path, [&] { return import_mesh_in_process(path, max_triangles); });
+  return run_sandboxed(path, [&] { return import_mesh_in_process(path, max_triangles); }, timeout_seconds);
 }
 
 }  // namespace raystep

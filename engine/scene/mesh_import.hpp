@@ -14,7 +14,7 @@ namespace raystep {
 // assimp is run in a child process (scene/sandbox.hpp): on some broken files it loops forever
 // or aborts on an internal assertion (a truncated PLY header, an OFF file whose counts lie),
 // and a teaching tool must answer a broken file with a message, not a hang or a crash.
-Mesh import_mesh(const std::string& path, int64_t max_triangles);
+Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds = 60);
 
 // The same in this process, with no protection: for tests of the import itself.
 Mesh import_mesh_in_process(const std::string& path, int64_t max_triangles);

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer (preset asan, in
+# build-asan/). CI runs it after scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+[ -f build-asan/build.ninja ] || cmake --preset asan >/dev/null
+cmake --build --preset asan
+# Leak checking is off: TBB's and OpenImageIO's process-lifetime caches are reported as leaks.
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --preset asan -j2
