@@ -12,3 +12,7 @@ render() {  # folder stage [extra options]
 }
 render 01-primary-rays primary
 render 02-local-frames frames
+render 03-reflection reflection
+render 04-refraction refraction
+render 05-shading shading
+render 06-shadows shadows

@@ -28,6 +28,11 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
                          TraversalObserver* observer) {
   FeelerResult r;
   const TriangleTester exact(query, test);
+  struct Crossing {
+    double t;
+    uint32_t triangle;
+  };
+  std::vector<Crossing> crossings;
   bool opaque = false;
   accel.all_hits(
       query,
@@ -35,18 +40,32 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
         const auto confirmed = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
                                      scene.vertex(h.triangle, 2));
         if (!confirmed || confirmed->t >= query.t_max) return true;  // a float near-miss: not a blocker
-        r.blockers.push_back(h.triangle);
+        crossings.push_back({confirmed->t, h.triangle});
         if (surface_transmission(scene, model, h.triangle, query.ray.direction) <= 0.0) opaque = true;
         return !opaque;
       },
       counts, observer);
-  std::sort(r.blockers.begin(), r.blockers.end());
-  r.blockers.erase(std::unique(r.blockers.begin(), r.blockers.end()), r.blockers.end());
   if (opaque) {
     r.transmittance = 0.0;
+    for (const auto& c : crossings) r.blockers.push_back(c.triangle);
+    std::sort(r.blockers.begin(), r.blockers.end());
     return r;
   }
-  for (uint32_t b : r.blockers) r.transmittance *= surface_transmission(scene, model, b, query.ray.direction);
+  // Along the ray, in a fixed order. A feeler through an edge (or vertex) shared by triangles
+  // of one surface hits all of them -- the tie rule's price for having no cracks -- but crosses
+  // the surface once: hits of the same object at the same distance count as one crossing.
+  std::sort(crossings.begin(), crossings.end(), [](const Crossing& a, const Crossing& b) {
+    return a.t < b.t || (a.t == b.t && a.triangle < b.triangle);
+  });
+  for (size_t i = 0; i < crossings.size(); ++i) {
+    const Crossing& c = crossings[i];
+    const bool same_crossing = !r.blockers.empty() &&
+                               scene.triangles[r.blockers.back()].object == scene.triangles[c.triangle].object &&
+                               c.t - crossings[i - 1].t <= 1e-9 * (1.0 + c.t);
+    if (same_crossing) continue;
+    r.blockers.push_back(c.triangle);
+    r.transmittance *= surface_transmission(scene, model, c.triangle, query.ray.direction);
+  }
   return r;
 }
 

@@ -23,12 +23,12 @@ double surface_transmission(const Scene& scene, TransparencyModel model, uint32_
 
 struct FeelerResult {
   double transmittance = 1.0;     // 1: the light arrives whole; 0: shadowed
-  std::vector<uint32_t> blockers; // the triangles crossed, in increasing index
+  std::vector<uint32_t> blockers; // one triangle per surface crossed, nearest first
 };
 
 // query: the feeler, from the lifted surface point to the light (t_max = the light's distance).
 // Each hit the accelerator reports is confirmed with the stage's own triangle test, so every
-// accelerator finds the same blockers, and they are multiplied in triangle order, so the
+// accelerator finds the same blockers, and they are multiplied in order along the ray, so the
 // result is the same to the last bit.
 FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, TransparencyModel model,
                          TriangleTest test, const RayQuery& query, TraversalCounts& counts,

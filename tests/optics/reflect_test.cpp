@@ -9,17 +9,12 @@
 
 #include "optics/reflect.hpp"
 
+#include "support/random.hpp"
+
 namespace raystep {
 namespace {
 
-Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (;;) {
-    const Vec3 v{g(rng), g(rng), g(rng)};
-    const double len = glm::length(v);
-    if (len > 1e-3) return v / len;
-  }
-}
+using test::random_unit;
 
 // The angle between two unit vectors, accurate at every angle (acos is not near 0 and pi).
 double angle_between(const Vec3& a, const Vec3& b) {

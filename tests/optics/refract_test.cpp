@@ -7,17 +7,12 @@
 
 #include "optics/refract.hpp"
 
+#include "support/random.hpp"
+
 namespace raystep {
 namespace {
 
-Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (;;) {
-    const Vec3 v{g(rng), g(rng), g(rng)};
-    const double len = glm::length(v);
-    if (len > 1e-3) return v / len;
-  }
-}
+using test::random_unit;
 
 double sin_between(const Vec3& a, const Vec3& b) { return glm::length(glm::cross(a, b)); }
 

@@ -11,6 +11,8 @@
 #include "scene/scene_json.hpp"
 #include "support/paths.hpp"
 
+#include "support/images.hpp"
+
 namespace raystep {
 namespace {
 
@@ -27,12 +29,7 @@ Image render_file(const std::string& relative, const RenderOptions& o, int width
   return image;
 }
 
-int count_different(const Image& a, const Image& b) {
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) n += a.at(x, y) != b.at(x, y);
-  return n;
-}
+using test::count_different;
 
 void check_no_shadows_equals_shading(const std::string& scene_file) {
   RenderOptions shading, off, on;

@@ -13,6 +13,8 @@
 #include "scene/scene_json.hpp"
 #include "support/paths.hpp"
 
+#include "support/images.hpp"
+
 namespace raystep {
 namespace {
 
@@ -33,12 +35,7 @@ Image render(const Scene& scene, const RenderOptions& options) {
   return image;
 }
 
-int count_different(const Image& a, const Image& b) {
-  int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) n += a.at(x, y) != b.at(x, y);
-  return n;
-}
+using test::count_different;
 
 class StageEquality : public ::testing::Test {
  protected:

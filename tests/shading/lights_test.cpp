@@ -10,17 +10,12 @@
 #include "shading/analytic_scene.hpp"
 #include "shading/lights.hpp"
 
+#include "support/random.hpp"
+
 namespace raystep {
 namespace {
 
-Vec3 random_unit(std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (;;) {
-    const Vec3 v{g(rng), g(rng), g(rng)};
-    const double len = glm::length(v);
-    if (len > 1e-3) return v / len;
-  }
-}
+using test::random_unit;
 
 // A point seen from the light at `angle` from its axis, `distance` away.
 Vec3 point_at(const Light& l, const Vec3& side, double angle, double distance) {

@@ -29,6 +29,13 @@ ImageDifference compare_images(const Image& a, const Image& b, double tolerance,
   return d;
 }
 
+int count_different(const Image& a, const Image& b) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) n += a.at(x, y) != b.at(x, y);
+  return n;
+}
+
 Image render_scene_file(const std::string& relative_path, const RenderOptions& options, int width,
                         int height) {
   SceneDescription d = load_scene_description(source_path(relative_path));

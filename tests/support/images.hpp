@@ -18,6 +18,9 @@ struct ImageDifference {
 ImageDifference compare_images(const Image& a, const Image& b, double tolerance,
                                const std::string& diff_path);
 
+// How many pixels differ at all (exact comparison, for "equal pixel for pixel" checks).
+int count_different(const Image& a, const Image& b);
+
 // Loads, builds and renders a scene file (path relative to the repository).
 Image render_scene_file(const std::string& relative_path, const RenderOptions& options,
                         int width = 0, int height = 0);
