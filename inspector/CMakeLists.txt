@@ -1,1 +1,52 @@
-# inspector: added with the VTK inspector issue
+# raystep-inspect: the VTK inspector (docs/inspector.md). VTK is found and linked here only;
+# the engine never sees it.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(X11 REQUIRED)
+find_package(VTK 9 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel
+  FiltersCore FiltersSources FiltersGeneral
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
+  InteractionStyle IOImage IOXML)
+
+# The inspector without its main(): the test executable below links it too.
+add_library(raystep_inspect_lib STATIC
+  tree_reader.cpp scene_link.cpp drawing.cpp layers.cpp export_vtp.cpp view.cpp)
+target_include_directories(raystep_inspect_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raystep_inspect_lib PUBLIC raystep::engine ${VTK_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
+vtk_module_autoinit(TARGETS raystep_inspect_lib MODULES ${VTK_LIBRARIES})
+
+add_executable(raystep-inspect main.cpp display.cpp)
+target_link_libraries(raystep-inspect PRIVATE raystep_inspect_lib CLI11::CLI11 X11::X11)
+vtk_module_autoinit(TARGETS raystep-inspect MODULES ${VTK_LIBRARIES})
+
+if(RAYSTEP_BUILD_TESTS)
+  # The inspector's own tests link VTK, so they live apart from raystep_tests (which globs
+  # tests/**/*.cpp and must stay VTK-free): reading the .vtp files back, the picking code.
+  # The end-to-end tests of the binary are in tests/inspector/ and run it as a program.
+  # The root calls enable_testing() after adding this folder; without it here ctest would not see
+  # the tests registered below.
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB inspect_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
+  add_executable(raystep_inspect_tests ${inspect_test_sources} ${PROJECT_SOURCE_DIR}/tests/support/run.cpp)
+  target_link_libraries(raystep_inspect_tests PRIVATE raystep_inspect_lib nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_compile_definitions(raystep_inspect_tests PRIVATE
+    RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RAYSTEP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    RAYSTEP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+  target_include_directories(raystep_inspect_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  vtk_module_autoinit(TARGETS raystep_inspect_tests MODULES ${VTK_LIBRARIES})
+  add_dependencies(raystep_inspect_tests raystep raystep-inspect)
+  gtest_discover_tests(raystep_inspect_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
+
+  # tests/inspector/ (in raystep_tests) runs the binary: build it before them. raystep_tests is
+  # defined after this folder, so the dependency is added once the whole project is read.
+  function(raystep_inspect_test_dependency)
+    if(TARGET raystep_tests)
+      add_dependencies(raystep_tests raystep-inspect)
+    endif()
+  endfunction()
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL raystep_inspect_test_dependency)
+endif()

@@ -1,0 +1,249 @@
+// raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md). Reads the JSON that
+// `raystep trace` writes, loads the scene it names with the engine, and shows the rays, hit
+// points, normals, lights, camera and bounding spheres; clicking the rendered image traces
+// another pixel. Headless: --screenshot and --export-vtp.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include "core/error.hpp"
+#include "display.hpp"
+#include "export_vtp.hpp"
+#include "scene_link.hpp"
+#include "tree_reader.hpp"
+#include "view.hpp"
+
+namespace {
+
+using namespace raystep;
+using namespace raystep::inspect;
+
+constexpr int kExitBadInput = 2;
+
+struct Args {
+  std::string tree;
+  std::string scene;
+  int pixel_index = 0;
+  std::string trace_pixel;
+  std::string screenshot;
+  std::string size = "1280x800";
+  std::string view = "fit";
+  std::string export_vtp;
+  double opacity = 0.3;
+  std::string spheres = "tested";
+  int sphere_level = 1;
+  std::string image;
+  bool no_image = false;
+  std::string select;
+  int generation = -1;
+  std::string kind = "all";
+  std::vector<std::string> click_at;
+  std::vector<std::string> press;
+  bool print_screen = false;
+  bool print_panel = false;
+};
+
+std::pair<int, int> parse_pair(const std::string& option, const std::string& text, char separator,
+                               const char* what) {
+  int a = 0, b = 0;
+  char sep = 0, extra = 0;
+  const std::string format = std::string("%d %c %d %c");
+  if (std::sscanf(text.c_str(), format.c_str(), &a, &sep, &b, &extra) != 3 || sep != separator) {
+    throw InputError("command line", option, what, "\"" + text + "\"");
+  }
+  return {a, b};
+}
+
+std::pair<double, double> parse_point(const std::string& option, const std::string& text) {
+  double a = 0, b = 0;
+  char sep = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &a, &sep, &b, &extra) != 3 || sep != ',') {
+    throw InputError("command line", option, "X,Y (window pixels from the top-left corner)",
+                     "\"" + text + "\"");
+  }
+  return {a, b};
+}
+
+int run(const Args& a) {
+  TreeFile tree = read_tree_file(a.tree);
+  if (a.pixel_index < 0 || a.pixel_index >= static_cast<int>(tree.pixels.size())) {
+    throw InputError(
+        "command line", "--pixel-index",
+        "a pixel of " + a.tree + " (0 to " + std::to_string(tree.pixels.size() - 1) + ")",
+        std::to_string(a.pixel_index));
+  }
+  ViewOptions o;
+  const auto [w, h] = parse_pair("--size", a.size, 'x', "WxH (two whole numbers, e.g. 1280x800)");
+  if (w < 200 || h < 150 || w > 8192 || h > 8192) {
+    throw InputError("command line", "--size", "a size from 200x150 to 8192x8192", a.size);
+  }
+  o.width = w;
+  o.height = h;
+  o.view = a.view == "camera" ? ViewPreset::camera
+           : a.view == "top"  ? ViewPreset::top
+           : a.view == "side" ? ViewPreset::side
+                              : ViewPreset::fit;
+  o.opacity = a.opacity;
+  o.spheres = a.spheres == "all"    ? SphereMode::all
+              : a.spheres == "none" ? SphereMode::none
+                                    : SphereMode::tested;
+  o.sphere_level = a.sphere_level;
+  o.filter.generation = a.generation;
+  const char* kinds[] = {"primary", "reflected", "refracted", "shadow"};
+  for (int k = 0; k < 4; ++k) {
+    if (a.kind == kinds[k]) o.filter.kind = k;
+  }
+
+  const std::string scene_path = find_scene(tree, a.scene);
+  std::vector<std::string> warnings;
+  Scene scene = load_scene_for(tree, scene_path, &warnings);
+  for (const auto& message : warnings) std::cerr << "warning: " << message << "\n";
+  PixelTracer tracer(scene, tree);
+
+  int pixel_index = a.pixel_index;
+  if (!a.trace_pixel.empty()) {
+    const auto [x, y] = parse_pair("--trace-pixel", a.trace_pixel, ',', "X,Y (two whole numbers)");
+    if (x < 0 || y < 0 || x >= tree.camera.width || y >= tree.camera.height) {
+      throw InputError("command line", "--trace-pixel " + a.trace_pixel,
+                       "a pixel inside the " + std::to_string(tree.camera.width) + "x" +
+                           std::to_string(tree.camera.height) + " image",
+                       std::to_string(x) + "," + std::to_string(y));
+    }
+    tree.pixels.push_back(tracer.trace(x, y));
+    pixel_index = static_cast<int>(tree.pixels.size()) - 1;
+  }
+  for (const auto& note : tracer.notes()) std::cerr << "note: " << note << "\n";
+
+  if (!a.select.empty()) {
+    const PixelTree& p = tree.pixels[pixel_index];
+    int sample = 0, id = 0;
+    char sep = 0, extra = 0;
+    const int n = std::sscanf(a.select.c_str(), "%d %c %d %c", &sample, &sep, &id, &extra);
+    if (n == 1) {
+      id = sample;
+      sample = 0;
+    } else if (n != 3 || sep != ':') {
+      throw InputError("command line", "--select", "a ray id, or SAMPLE:ID",
+                       "\"" + a.select + "\"");
+    }
+    if (sample < 0 || sample >= static_cast<int>(p.samples.size()) || id < 0 ||
+        id >= static_cast<int>(p.samples[sample].rays.size())) {
+      throw InputError("command line", "--select", "a ray of the pixel's tree",
+                       "\"" + a.select + "\"");
+    }
+    o.select = NodeRef{sample, id};
+  }
+
+  if (!a.export_vtp.empty()) {
+    for (const auto& f : export_vtp(a.export_vtp, tree, tree.pixels[pixel_index], scene)) {
+      std::cout << "wrote " << f.path << ": " << f.cells << " cells\n";
+    }
+  }
+  const bool headless = !a.screenshot.empty() || !a.click_at.empty() || a.print_screen ||
+                        !a.press.empty() || a.print_panel;
+  if (!a.export_vtp.empty() && !headless) return 0;
+
+  Image image;
+  if (!a.image.empty()) image = read_render(a.image, tree);  // bad input before the display
+  if (!have_x_display()) {
+    std::cerr << "error: raystep-inspect needs an X display and there is none (DISPLAY is "
+              << (std::getenv("DISPLAY") ? "unusable" : "not set")
+              << "); for screenshots without a screen run it under `xvfb-run -a`, or use "
+                 "--export-vtp alone\n";
+    return 1;
+  }
+
+  if (image.width() == 0 && !a.no_image) image = tracer.preview(480);
+  o.show_image = image.width() > 0;
+  o.offscreen = headless;
+
+  InspectorWindow window(tree, scene, tracer, image, pixel_index, o);
+  if (headless) {
+    for (const auto& k : a.press) window.press(k);
+    for (const auto& c : a.click_at) {
+      const auto [x, y] = parse_point("--click-at", c);
+      std::cout << window.click(x, y) << "\n";
+    }
+    if (!a.click_at.empty() || a.print_panel) std::cout << "--- panel\n" << window.panel_text();
+    if (a.print_panel && !window.help_text().empty())
+      std::cout << "--- help\n" << window.help_text() << "\n";
+    if (a.print_screen) std::cout << window.describe_screen();
+    if (!a.screenshot.empty()) {
+      window.screenshot(a.screenshot);
+      std::cout << "wrote " << a.screenshot << "\n";
+    }
+    return 0;
+  }
+  window.run();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md)"};
+  Args a;
+  app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`")->required();
+  app.add_option("--scene", a.scene, "Scene file (default: the one the tree names)");
+  app.add_option("--pixel-index", a.pixel_index,
+                 "Which of the tree's pixels to show (0 = the first)")
+      ->capture_default_str();
+  app.add_option("--trace-pixel", a.trace_pixel,
+                 "Trace pixel X,Y with the engine and show it (as a click on the image)");
+  app.add_option("--screenshot", a.screenshot, "Render to this PNG without a window and exit");
+  app.add_option("--size", a.size, "Window or screenshot size WxH")->capture_default_str();
+  app.add_option("--view", a.view, "Camera preset")
+      ->check(CLI::IsMember({"camera", "top", "side", "fit"}))
+      ->capture_default_str();
+  app.add_option("--export-vtp", a.export_vtp,
+                 "Write rays, hits, spheres, meshes, camera, lights as .vtp files here");
+  app.add_option("--opacity", a.opacity, "Mesh opacity")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--spheres", a.spheres,
+                 "Bounding spheres: tested (by the rays shown), all (one level), none")
+      ->check(CLI::IsMember({"tested", "all", "none"}))
+      ->capture_default_str();
+  app.add_option("--sphere-level", a.sphere_level,
+                 "The sphere tree's level shown with --spheres all")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  app.add_option("--image", a.image,
+                 "The rendered image to show (default: a small render made here)");
+  app.add_flag("--no-image", a.no_image, "Show no rendered image (and render none)");
+  app.add_option("--select", a.select, "Select this ray at start: ID, or SAMPLE:ID with --aa");
+  app.add_option("--generation", a.generation, "Show only rays of this generation")
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--kind", a.kind, "Show only rays of this kind")
+      ->check(CLI::IsMember({"all", "primary", "reflected", "refracted", "shadow"}))
+      ->capture_default_str();
+  // For tests: programmatic clicks and the projected positions of what is drawn.
+  app.add_option("--click-at", a.click_at,
+                 "Click at window pixel X,Y (from the top-left), headless")
+      ->group("");
+  app.add_option("--press", a.press, "Press this key (X key name), headless, before the clicks")
+      ->group("");
+  app.add_flag("--print-panel", a.print_panel,
+               "Print the panel's text (and the help when shown), headless")
+      ->group("");
+  app.add_flag("--print-screen", a.print_screen,
+               "Print the drawn segments' window positions, headless")
+      ->group("");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    return run(a);
+  } catch (const InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
