@@ -16,3 +16,16 @@ render 03-reflection reflection
 render 04-refraction refraction
 render 05-shading shading
 render 06-shadows shadows
+
+# The inspector screenshot of each lesson's traced pixel (section 5): the README's own trace
+# and raystep-inspect commands, with the picture written into the lesson's folder.
+mkdir -p out
+for readme in lessons/*/README.md; do
+  folder=$(dirname "$readme")
+  trace=$(grep -m1 '^\./build/bin/raystep trace ' "$readme" || true)
+  inspect=$(grep -m1 '^xvfb-run -a \./build/bin/raystep-inspect ' "$readme" || true)
+  [ -n "$trace" ] && [ -n "$inspect" ] || continue
+  eval "$trace" >/dev/null 2>&1
+  eval "${inspect% --screenshot *} --screenshot $folder/inspector.png" >/dev/null
+  echo "$folder/inspector.png"
+done
