@@ -2,14 +2,17 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <limits>
-#include <cstdlib>
+#include <memory>
+#include <stdexcept>
 
 #include "geometry/triangle_frame.hpp"
 #include "scene/scene.hpp"
@@ -24,8 +27,8 @@ constexpr float kNodeCost = 1.0f, kTriCost = 1.0f;
 constexpr uint32_t kMaxLeaf = 4;       // a node this small becomes a leaf when SAH says so
 constexpr uint32_t kHardLeaf = 16;     // ... and always when no split separates its centroids
 constexpr int kMedianDepth = 96;       // from this depth on, median splits (bounds the depth)
-constexpr int kStackSize = 3 * 128;    // 3 entries per level of the 4-wide tree, which is
-                                       // at most (kMedianDepth + log2(kMaxTriangles)) / 1 deep
+constexpr int kStackSize = 3 * 128;    // 3 entries per level of the 4-wide tree, which is no
+                                       // deeper than the binary one: kMedianDepth + log2(n)
 constexpr uint32_t kParallelGrain = 4096;  // subtrees below this size are built by one task
 // A child reference (Node4::child): a node's index, or a leaf: kLeafBit, its first triangle
 // shifted by kCountBits, and its count minus 1 (so at most 16 triangles, 2^27 in all).
@@ -90,7 +93,7 @@ struct Task {
 // appends the pair of children to `nodes` and returns their tasks.
 class Splitter {
  public:
-  explicit Splitter(std::vector<Prim>& prims) : prims_(prims) {}
+  explicit Splitter(std::vector<Prim, UninitialisedAllocator<Prim>>& prims) : prims_(prims) {}
 
   template <class Nodes>
   bool split(const Task& t, Nodes& nodes, Task& left, Task& right) {
@@ -126,7 +129,8 @@ class Splitter {
   static constexpr uint32_t kLeafMarker = 0xFFFFFFFFu;
 
  private:
-  static constexpr int kBins = 16;
+  static constexpr int kBins = 32;          // bins of a large node (half as many below 4096)
+  static constexpr uint32_t kSweepBelow = 16;  // nodes this small get the exact sweep
 
   static void set_box(BinNode& n, const Box& b) {
     for (int k = 0; k < 3; ++k) {
@@ -135,13 +139,16 @@ class Splitter {
     }
   }
 
-  // Binned SAH on all three axes in one pass. True with a split (mid, child bounds); false
-  // with mid = kLeafMarker when a leaf is cheaper, or mid = begin when no plane separates the
-  // centroids (the caller then splits at the median).
+  // The SAH split of a node. True with a split (mid, child bounds); false with mid =
+  // kLeafMarker when a leaf is cheaper, or mid = begin when no plane separates the centroids
+  // (the caller then splits at the median). Small nodes are swept exactly (every split
+  // between sorted centroids, on each axis); larger ones binned, on all three axes in one pass.
   bool sah(const Task& t, uint32_t& mid, Box& lbox, Box& lc, Box& rbox, Box& rc) {
     const uint32_t count = t.end - t.begin;
+    if (count <= kSweepBelow) return sweep(t, mid, lbox, lc, rbox, rc);
+    const int bins_n = count > 4096 ? kBins : kBins / 2;
     struct Bin {
-      Box box, cbox;
+      Box box;
       uint32_t n = 0;
     };
     Bin bins[3][kBins];
@@ -149,17 +156,17 @@ class Splitter {
     const glm::vec3 clo = t.cbox.lo;
     for (int k = 0; k < 3; ++k) {
       const float extent = t.cbox.hi[k] - clo[k];
-      scale[k] = extent > 0.0f ? kBins * (1.0f - 1e-6f) / extent : 0.0f;
+      scale[k] = extent > 0.0f ? bins_n * (1.0f - 1e-6f) / extent : 0.0f;
     }
+    auto bin_of = [&](const Prim& p, int k) {
+      return std::min(bins_n - 1, static_cast<int>((p.c2()[k] - clo[k]) * scale[k]));
+    };
     for (uint32_t i = t.begin; i < t.end; ++i) {
       const Prim& p = prims_[i];
-      const glm::vec3 c = p.c2();
       for (int k = 0; k < 3; ++k) {
-        const int b = std::min(kBins - 1, static_cast<int>((c[k] - clo[k]) * scale[k]));
-        Bin& bin = bins[k][b];
+        Bin& bin = bins[k][bin_of(p, k)];
         bin.box.lo = glm::min(bin.box.lo, p.lo);
         bin.box.hi = glm::max(bin.box.hi, p.hi);
-        bin.cbox.grow(c);
         ++bin.n;
       }
     }
@@ -168,10 +175,10 @@ class Splitter {
     for (int k = 0; k < 3; ++k) {
       if (scale[k] == 0.0f) continue;
       float right_area[kBins];
+      uint32_t right_n[kBins];
       Box acc;
       uint32_t n = 0;
-      uint32_t right_n[kBins];
-      for (int b = kBins - 1; b > 0; --b) {
+      for (int b = bins_n - 1; b > 0; --b) {
         acc.grow(bins[k][b].box);
         n += bins[k][b].n;
         right_area[b] = acc.area();
@@ -179,7 +186,7 @@ class Splitter {
       }
       acc = Box{};
       n = 0;
-      for (int b = 0; b < kBins - 1; ++b) {
+      for (int b = 0; b < bins_n - 1; ++b) {
         acc.grow(bins[k][b].box);
         n += bins[k][b].n;
         if (n == 0 || right_n[b + 1] == 0) continue;
@@ -195,27 +202,94 @@ class Splitter {
       mid = count <= kHardLeaf ? kLeafMarker : t.begin;
       return false;
     }
-    const float area = t.box.area();
-    const float split_cost = kNodeCost + kTriCost * best / std::max(area, 1e-30f);
-    if (count <= kMaxLeaf && split_cost >= kTriCost * count) {
+    if (leaf_is_cheaper(t, best)) {
+      mid = kLeafMarker;
+      return false;
+    }
+    // Partition, gathering each side's bounds on the way.
+    const int k = best_axis;
+    Prim* l = prims_.data() + t.begin;
+    Prim* r = prims_.data() + t.end;
+    while (l < r) {
+      if (bin_of(*l, k) < best_plane) {
+        grow(lbox, lc, *l);
+        ++l;
+      } else {
+        --r;
+        std::swap(*l, *r);
+        grow(rbox, rc, *r);
+      }
+    }
+    mid = static_cast<uint32_t>(l - prims_.data());
+    return true;
+  }
+
+  bool leaf_is_cheaper(const Task& t, float best) const {
+    const uint32_t count = t.end - t.begin;
+    const float split_cost = kNodeCost + kTriCost * best / std::max(t.box.area(), 1e-30f);
+    return count <= kMaxLeaf && split_cost >= kTriCost * count;
+  }
+
+  static void grow(Box& box, Box& cbox, const Prim& p) {
+    box.lo = glm::min(box.lo, p.lo);
+    box.hi = glm::max(box.hi, p.hi);
+    cbox.grow(p.c2());
+  }
+
+  // The exact SAH of a small node: every split between its centroids sorted on each axis.
+  bool sweep(const Task& t, uint32_t& mid, Box& lbox, Box& lc, Box& rbox, Box& rc) {
+    const uint32_t count = t.end - t.begin;
+    Prim* first = prims_.data() + t.begin;
+    float best = kInf;
+    int best_axis = -1;
+    uint32_t best_split = 0;
+    uint8_t order[kSweepBelow];
+    float right_area[kSweepBelow];
+    for (int k = 0; k < 3; ++k) {
+      if (!(t.cbox.hi[k] > t.cbox.lo[k])) continue;
+      for (uint32_t i = 0; i < count; ++i) order[i] = uint8_t(i);
+      std::sort(order, order + count, [&](uint8_t a, uint8_t b) { return before(first[a], first[b], k); });
+      Box acc;
+      for (uint32_t i = count; i-- > 1;) {
+        acc.lo = glm::min(acc.lo, first[order[i]].lo);
+        acc.hi = glm::max(acc.hi, first[order[i]].hi);
+        right_area[i] = acc.area();
+      }
+      acc = Box{};
+      for (uint32_t i = 1; i < count; ++i) {
+        acc.lo = glm::min(acc.lo, first[order[i - 1]].lo);
+        acc.hi = glm::max(acc.hi, first[order[i - 1]].hi);
+        // Only between different centroids: equal ones cannot be told apart by a plane.
+        if (!(first[order[i - 1]].c2()[k] < first[order[i]].c2()[k])) continue;
+        const float cost = acc.area() * i + right_area[i] * (count - i);
+        if (cost < best) {
+          best = cost;
+          best_axis = k;
+          best_split = i;
+        }
+      }
+    }
+    if (best_axis < 0) {
+      mid = count <= kHardLeaf ? kLeafMarker : t.begin;
+      return false;
+    }
+    if (leaf_is_cheaper(t, best)) {
       mid = kLeafMarker;
       return false;
     }
     const int k = best_axis;
-    const float lo = clo[k], sc = scale[k];
-    Prim* first = prims_.data() + t.begin;
-    Prim* last = prims_.data() + t.end;
-    Prim* m = std::partition(first, last, [&](const Prim& p) {
-      return std::min(kBins - 1, static_cast<int>((p.c2()[k] - lo) * sc)) < best_plane;
-    });
-    mid = t.begin + static_cast<uint32_t>(m - first);
-    for (int b = 0; b < kBins; ++b) {
-      Box& box = b < best_plane ? lbox : rbox;
-      Box& cb = b < best_plane ? lc : rc;
-      box.grow(bins[k][b].box);
-      cb.grow(bins[k][b].cbox);
+    std::sort(first, first + count, [&](const Prim& a, const Prim& b) { return before(a, b, k); });
+    mid = t.begin + best_split;
+    for (uint32_t i = 0; i < count; ++i) {
+      if (i < best_split) grow(lbox, lc, first[i]);
+      else grow(rbox, rc, first[i]);
     }
     return true;
+  }
+
+  static bool before(const Prim& a, const Prim& b, int k) {
+    const float ca = a.c2()[k], cb = b.c2()[k];
+    return ca < cb || (ca == cb && a.id < b.id);
   }
 
   // Half the triangles each way along the longest centroid axis.
@@ -224,10 +298,7 @@ class Splitter {
     const int k = ext.x > ext.y ? (ext.x > ext.z ? 0 : 2) : (ext.y > ext.z ? 1 : 2);
     mid = t.begin + (t.end - t.begin) / 2;
     std::nth_element(prims_.begin() + t.begin, prims_.begin() + mid, prims_.begin() + t.end,
-                     [&](const Prim& a, const Prim& b) {
-                       const float ca = a.c2()[k], cb = b.c2()[k];
-                       return ca < cb || (ca == cb && a.id < b.id);
-                     });
+                     [&](const Prim& a, const Prim& b) { return before(a, b, k); });
     for (uint32_t i = t.begin; i < t.end; ++i) {
       const Prim& p = prims_[i];
       Box& box = i < mid ? lbox : rbox;
@@ -238,7 +309,7 @@ class Splitter {
     }
   }
 
-  std::vector<Prim>& prims_;
+  std::vector<Prim, UninitialisedAllocator<Prim>>& prims_;
 };
 
 template <class Nodes>
@@ -281,9 +352,12 @@ Bvh::Bvh(const Scene& scene, int threads) {
 }
 
 void Bvh::build(const Scene& scene, int threads) {
+  if (scene.triangles.size() >= (size_t{1} << (31 - kCountBits))) {
+    throw std::runtime_error("bvh: too many triangles for its leaf references");
+  }
   const auto n = static_cast<uint32_t>(scene.triangles.size());
   if (n == 0) return;
-  std::vector<Prim> prims(n);
+  std::vector<Prim, UninitialisedAllocator<Prim>> prims(n);
   parallel_or_serial(threads, n, 16384, [&](size_t b, size_t e) {
     for (size_t t = b; t < e; ++t) {
       Prim& p = prims[t];
@@ -309,27 +383,68 @@ void Bvh::build(const Scene& scene, int threads) {
   scene_scale_ = std::max({std::abs(root.box.lo.x), std::abs(root.box.lo.y), std::abs(root.box.lo.z),
                            std::abs(root.box.hi.x), std::abs(root.box.hi.y), std::abs(root.box.hi.z)});
 
-  // 1. The binary tree. Its top, serially, down to subtrees small enough for one task each;
-  // then those subtrees in parallel, each into its own array; then the arrays appended in
-  // order. The tree is the same whatever the number of threads.
-  Splitter splitter(prims);
+  // 1. The binary tree. Its top: a node splits its triangles, then its two halves are split
+  // at the same time (TBB tasks), down to subtrees small enough for one task each; those
+  // nodes go to a small tree of their own, laid out afterwards in a fixed order. Then the
+  // subtrees, in parallel, each into its own array; then the arrays appended in order. The
+  // tree is the same whatever the number of threads.
+  struct Top {
+    Task task;
+    BinNode node{};
+    bool job = false, leaf = false;
+    std::unique_ptr<Top> left, right;
+  };
+  std::function<void(Top&)> split_top = [&](Top& top) {
+    if (top.task.end - top.task.begin < kParallelGrain) {
+      top.job = true;
+      return;
+    }
+    Splitter s(prims);
+    std::vector<BinNode> tmp(1);
+    Task t = top.task;
+    t.slot = 0;
+    Task l, r;
+    const bool split = s.split(t, tmp, l, r);
+    top.node = tmp[0];
+    if (!split) {
+      top.leaf = true;
+      return;
+    }
+    top.left = std::make_unique<Top>();
+    top.right = std::make_unique<Top>();
+    top.left->task = l;
+    top.right->task = r;
+    if (threads == 1) {
+      split_top(*top.left);
+      split_top(*top.right);
+    } else {
+      tbb::parallel_invoke([&] { split_top(*top.left); }, [&] { split_top(*top.right); });
+    }
+  };
+  Top top;
+  top.task = root;
+  split_top(top);
   std::vector<BinNode> bin;
   bin.reserve(2 * size_t(n));
   bin.emplace_back();
-  std::vector<Task> jobs, pending{root};
-  while (!pending.empty()) {
-    const Task t = pending.back();
-    pending.pop_back();
-    if (t.end - t.begin < kParallelGrain) {
-      jobs.push_back(t);
-      continue;
+  std::vector<Task> jobs;
+  std::function<void(const Top&, uint32_t)> place = [&](const Top& t, uint32_t slot) {
+    if (t.job) {
+      jobs.push_back(t.task);
+      jobs.back().slot = slot;
+      return;
     }
-    Task l, r;
-    if (splitter.split(t, bin, l, r)) {
-      pending.push_back(r);
-      pending.push_back(l);
-    }
-  }
+    bin[slot] = t.node;
+    if (t.leaf) return;
+    const auto l = static_cast<uint32_t>(bin.size());
+    bin.emplace_back();
+    bin.emplace_back();
+    bin[slot].first = l;
+    bin[slot].count = 0;
+    place(*t.left, l);
+    place(*t.right, l + 1);
+  };
+  place(top, 0);
   std::sort(jobs.begin(), jobs.end(), [](const Task& a, const Task& b) { return a.begin < b.begin; });
   std::vector<std::vector<BinNode>> local(jobs.size());
   auto build_job = [&](size_t j) {
@@ -491,8 +606,11 @@ Bvh::BoxRay make_box_ray(const Ray& r, float scene_scale) {
 // The slab test of the ray against the four boxes of a node, written as a loop over the four
 // (the compiler may run the four at once): which ones it meets before `limit` (bit i for
 // box i) and their entry distances.
+// Not inlined on purpose: GCC 12 turns the loop into SSE instructions only in a function of
+// its own (inlined into the traversal, it stays scalar and the traversal is 10 % slower).
 template <int kOctant>
-__attribute__((noinline)) unsigned slab4(const Bvh::Node4& n, const Bvh::BoxRay& r, float limit, float* __restrict t_entry) {
+__attribute__((noinline)) unsigned slab4(const Bvh::Node4& n, const Bvh::BoxRay& r, float limit,
+                                         float* __restrict t_entry) {
   constexpr bool nx = kOctant & 1, ny = kOctant & 2, nz = kOctant & 4;
   const float* near_x = nx ? n.hi_x : n.lo_x;
   const float* far_x = nx ? n.lo_x : n.hi_x;
@@ -552,7 +670,7 @@ inline std::optional<TriangleHit> frame_test(const FrameRows& f, const Bvh::Tri&
 
 }  // namespace
 
-template <int kOctant, class OnHit>
+template <int kOctant, bool kOrdered, class OnHit>
 void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max, TraversalCounts& counts,
                           OnHit& on_hit) const {
   const FrameRows frame(query.frame);
@@ -581,6 +699,16 @@ void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max, 
         mask &= mask - 1;
         if (mask == 0) {
           current = n.child[i0];
+          continue;
+        }
+        if constexpr (!kOrdered) {
+          // Any order will do (shadow feelers want every hit): push the rest as they come.
+          current = n.child[i0];
+          while (mask) {
+            const int i = __builtin_ctz(mask);
+            mask &= mask - 1;
+            stack[top++] = {n.child[i], t[i]};
+          }
           continue;
         }
         const int i1 = __builtin_ctz(mask);
@@ -639,19 +767,19 @@ void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max, 
   }
 }
 
-template <class OnHit>
+template <bool kOrdered, class OnHit>
 void Bvh::traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const {
   if (nodes_.empty()) return;
   const BoxRay r = make_box_ray(query.ray, scene_scale_);
   switch (r.octant) {
-    case 0: return traverse_octant<0>(query, r, t_max, counts, on_hit);
-    case 1: return traverse_octant<1>(query, r, t_max, counts, on_hit);
-    case 2: return traverse_octant<2>(query, r, t_max, counts, on_hit);
-    case 3: return traverse_octant<3>(query, r, t_max, counts, on_hit);
-    case 4: return traverse_octant<4>(query, r, t_max, counts, on_hit);
-    case 5: return traverse_octant<5>(query, r, t_max, counts, on_hit);
-    case 6: return traverse_octant<6>(query, r, t_max, counts, on_hit);
-    default: return traverse_octant<7>(query, r, t_max, counts, on_hit);
+    case 0: return traverse_octant<0, kOrdered>(query, r, t_max, counts, on_hit);
+    case 1: return traverse_octant<1, kOrdered>(query, r, t_max, counts, on_hit);
+    case 2: return traverse_octant<2, kOrdered>(query, r, t_max, counts, on_hit);
+    case 3: return traverse_octant<3, kOrdered>(query, r, t_max, counts, on_hit);
+    case 4: return traverse_octant<4, kOrdered>(query, r, t_max, counts, on_hit);
+    case 5: return traverse_octant<5, kOrdered>(query, r, t_max, counts, on_hit);
+    case 6: return traverse_octant<6, kOrdered>(query, r, t_max, counts, on_hit);
+    default: return traverse_octant<7, kOrdered>(query, r, t_max, counts, on_hit);
   }
 }
 
@@ -659,7 +787,7 @@ std::optional<Hit> Bvh::nearest(const RayQuery& query, TraversalCounts& counts,
                                 TraversalObserver* observer) const {
   std::optional<Hit> best;
   const uint64_t before = counts.triangles;
-  traverse(query, query.t_max, counts, [&](uint32_t i, const TriangleHit& h, double& limit) {
+  traverse<true>(query, query.t_max, counts, [&](uint32_t i, const TriangleHit& h, double& limit) {
     // As brute force: strictly nearer wins; of two at the same distance, the lower scene index.
     const uint32_t tri = index_[i];
     if (h.t < limit || (best && h.t == limit && tri < best->triangle)) {
@@ -676,7 +804,7 @@ void Bvh::all_hits(const RayQuery& query, const std::function<bool(const Hit&)>&
                    TraversalCounts& counts, TraversalObserver* observer) const {
   const uint64_t before = counts.triangles;
   const double t_max = query.t_max;
-  traverse(query, t_max, counts, [&](uint32_t i, const TriangleHit& h, double&) {
+  traverse<false>(query, t_max, counts, [&](uint32_t i, const TriangleHit& h, double&) {
     if (!(h.t < t_max)) return true;
     return visit(Hit{h.t, h.u, h.v, index_[i]});
   });

@@ -8,15 +8,22 @@
 // through a child's), N the triangle counts; a node becomes a leaf when no split is cheaper
 // than testing its triangles.
 //
-// Layout, for speed with one ray at a time and no SIMD:
-//   - 32-byte nodes (box in float, rounded outwards; child index or first triangle; count);
-//     the two children of a node sit side by side in one 64-byte cache line;
+// The binary tree is then collapsed into a 4-wide one: a node keeps replacing its widest
+// interior child by that child's two children until it has four, so a ray visits about half
+// as many nodes, and each visit tests four boxes in one plain loop over arrays (which the
+// compiler turns into SSE instructions on its own; the code has no intrinsics).
+//
+// Layout, for speed with one ray at a time:
+//   - 128-byte nodes, 64-byte aligned: the four children's boxes in float (rounded outwards),
+//     as six arrays of four, then the four child references (a node, or a leaf's run of
+//     triangles packed with its count);
 //   - the triangles' corners copied in leaf order, in double, so a leaf is one contiguous run
 //     and no index is followed until a hit is found.
-// Traversal: the ray's near and far slab planes are chosen once per ray from its direction
-// signs; at each node both children are tested and the nearer entered first, the other
-// pushed with its entry distance, and popped nodes that begin beyond the nearest hit so far
-// are skipped.
+// Traversal: one ray, a stack; the near and far slab planes of each axis are chosen once per
+// ray from the signs of its direction (the traversal is compiled once per octant); the
+// children a ray meets are entered nearest first, the others pushed with their entry
+// distances, and popped entries that begin beyond the nearest hit so far are skipped. Shadow
+// feelers (all_hits) use the same traversal without shrinking the segment.
 //
 // Exactness: the boxes only decide which triangles are tested, and they are conservative
 // (rounded outwards, and widened per ray by a bound on the float error). Each triangle is
@@ -24,16 +31,20 @@
 // geometry/triangle_frame.hpp), on the same corners in the same order as brute force, so the
 // BVH returns exactly what brute force returns (same triangle, same distance bits, the lower
 // index of two at equal distance) and inherits the test's tie rule: no cracks at shared edges.
+// The frame test is brute force's at stage frames and later (at stage primary brute force
+// uses the world-space test instead, and answers may differ at edges).
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <new>
+#include <utility>
 #include <vector>
 
 #include "accel/accelerator.hpp"
 
 namespace raystep {
 
-// Gives the node array 64-byte alignment, so that each pair of children fills one cache line.
+// Gives the node array 64-byte alignment, so that a node starts on a cache line.
 template <class T, size_t kAlign>
 struct AlignedAllocator {
   using value_type = T;
@@ -49,13 +60,34 @@ struct AlignedAllocator {
   friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) { return true; }
 };
 
+// Leaves the elements of a vector uninitialised on resize (the build writes every one, and on
+// a large scene zeroing them first costs as much as writing them).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 struct BvhStats {
-  size_t nodes = 0, leaves = 0;
-  int depth = 0;
+  size_t nodes = 0, leaves = 0;  // 4-wide nodes; leaves (runs of triangles)
+  int depth = 0;                 // levels of 4-wide nodes below the root
   double build_seconds = 0.0;
   size_t bytes = 0;           // nodes + triangle copies + index
   size_t largest_leaf = 0;    // triangles in the fullest leaf
-  double sah_cost = 0.0;      // the tree's SAH cost, in triangle tests per ray through the root
+  double sah_cost = 0.0;      // the binary tree's SAH cost, in triangle tests per ray through the root
   int build_threads = 1;      // threads the build used
 };
 
@@ -90,19 +122,19 @@ class Bvh final : public Accelerator {
   // nodes()[0] is the root.
   const NodeArray& nodes() const { return nodes_; }
   // Leaf order -> scene triangle.
-  const std::vector<uint32_t>& triangle_order() const { return index_; }
+  const std::vector<uint32_t, UninitialisedAllocator<uint32_t>>& triangle_order() const { return index_; }
 
  private:
   void build(const Scene& scene, int threads);
-  template <class OnHit>
+  template <bool kOrdered, class OnHit>
   void traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const;
-  template <int kOctant, class OnHit>
+  template <int kOctant, bool kOrdered, class OnHit>
   void traverse_octant(const RayQuery& query, const BoxRay& ray, double t_max, TraversalCounts& counts,
                        OnHit& on_hit) const;
 
   NodeArray nodes_;
-  std::vector<Tri> tris_;
-  std::vector<uint32_t> index_;  // leaf order -> scene triangle
+  std::vector<Tri, UninitialisedAllocator<Tri>> tris_;
+  std::vector<uint32_t, UninitialisedAllocator<uint32_t>> index_;  // leaf order -> scene triangle
   float scene_scale_ = 0.0f;     // the largest |coordinate| of the scene (for the error bound)
   BvhStats stats_;
 };

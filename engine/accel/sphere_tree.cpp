@@ -11,17 +11,11 @@ namespace raystep {
 
 namespace {
 
-struct TriangleSphere {
-  Vec3 center;
-  double radius;
-};
+using TriangleSphere = BoundingSphere;
 
 // Step 1: the sphere of one triangle, from the centre of its bounding box.
 TriangleSphere triangle_sphere(const Scene& s, uint32_t t) {
-  const Vec3 a = s.vertex(t, 0), b = s.vertex(t, 1), c = s.vertex(t, 2);
-  const Vec3 center = (glm::min(a, glm::min(b, c)) + glm::max(a, glm::max(b, c))) * 0.5;
-  const double r = std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
-  return {center, r};
+  return triangle_bounding_sphere(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
 }
 
 // The node's sphere: centred on the bounding box of the triangles' spheres, just big enough to
@@ -43,6 +37,12 @@ TriangleSphere enclosing(const std::vector<TriangleSphere>& spheres, const uint3
 }
 
 }  // namespace
+
+BoundingSphere triangle_bounding_sphere(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 center = (glm::min(a, glm::min(b, c)) + glm::max(a, glm::max(b, c))) * 0.5;
+  const double r = std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
+  return {center, r};
+}
 
 SphereTree::SphereTree(const Scene& scene, TriangleTest test, bool nearest_first)
     : scene_(scene), test_(test), nearest_first_(nearest_first) {
@@ -82,7 +82,7 @@ void SphereTree::build() {
     if (work.tris.size() > 1 && node.level < kMaxLevel) {
       for (uint32_t t : work.tris) {
         const auto& ts = spheres[t];
-        if (ts.radius > node.radius / 4) {
+        if (is_big_for_node(ts.radius, node.radius)) {
           own.push_back(t);
           continue;
         }
@@ -143,16 +143,24 @@ void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
   if (nodes_.empty()) return;
   const TriangleTester test(query, test_);
   const Frame& f = query.frame;
-  uint32_t stack[64 * 8];
+  // A node to visit, with its centre in the ray frame when already known (nearest first
+  // transforms the children's centres to sort them; the test on popping reuses them).
+  struct Entry {
+    uint32_t node;
+    bool known;
+    Vec3 center;
+  };
+  Entry stack[64 * 8];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, false, Vec3(0.0)};
   uint32_t tested = 0;
   bool stop = false;
   while (top > 0 && !stop) {
-    const uint32_t index = stack[--top];
+    const Entry entry = stack[--top];
+    const uint32_t index = entry.node;
     const Node& node = nodes_[index];
     // Step 3: the sphere test in the ray frame.
-    const Vec3 c = f.apply_point(node.center);
+    const Vec3 c = entry.known ? entry.center : f.apply_point(node.center);
     const bool hit = ray_frame_hits_sphere(c, node.radius) && c.z - node.radius < query.t_max;
     ++counts.nodes;
     if (observer) observer->sphere_tested(index, hit);
@@ -173,20 +181,16 @@ void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
     if (stop || node.child_count == 0) continue;
     if (!nearest_first_) {
       // The original order: as stored. Pushed in reverse so the first child is visited first.
-      for (uint32_t k = node.child_count; k-- > 0;) stack[top++] = node.first_child + k;
+      for (uint32_t k = node.child_count; k-- > 0;) stack[top++] = {node.first_child + k, false, Vec3(0.0)};
     } else {
       // Nearest first: the child whose centre is least far along the ray is visited first.
-      uint32_t kids[8];
-      double depth[8];
+      Entry kids[8];
       for (uint32_t k = 0; k < node.child_count; ++k) {
-        kids[k] = node.first_child + k;
-        depth[k] = f.apply_point(nodes_[kids[k]].center).z;
+        const uint32_t child = node.first_child + k;
+        kids[k] = {child, true, f.apply_point(nodes_[child].center)};
       }
       for (uint32_t a = 1; a < node.child_count; ++a) {  // insertion sort, farthest first
-        for (uint32_t b = a; b > 0 && depth[b] > depth[b - 1]; --b) {
-          std::swap(depth[b], depth[b - 1]);
-          std::swap(kids[b], kids[b - 1]);
-        }
+        for (uint32_t b = a; b > 0 && kids[b].center.z > kids[b - 1].center.z; --b) std::swap(kids[b], kids[b - 1]);
       }
       for (uint32_t k = 0; k < node.child_count; ++k) stack[top++] = kids[k];
     }

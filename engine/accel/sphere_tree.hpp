@@ -22,6 +22,18 @@
 
 namespace raystep {
 
+// Step 1 for one triangle: the centre of its axis-aligned bounding box, and the largest distance
+// from that centre to a corner (the exercise of lesson 7 asks for this function).
+struct BoundingSphere {
+  Vec3 center{0.0};
+  double radius = 0.0;
+};
+BoundingSphere triangle_bounding_sphere(const Vec3& a, const Vec3& b, const Vec3& c);
+
+// Whether a triangle of sphere radius r is "big" for a node of radius R: r > R / 4. Big
+// triangles stay in the node's own list instead of going down to an octant.
+inline bool is_big_for_node(double triangle_radius, double node_radius) { return triangle_radius > node_radius / 4; }
+
 struct SphereTreeStats {
   size_t nodes = 0, leaves = 0;
   int depth = 0;                       // levels below the root

@@ -64,9 +64,11 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
   scene.ambient = d.ambient;
   // Vectors are kept in the description as written (so saving gives back the same file) and
   // made unit here.
+  const glm::dmat4 scene_move = transform_matrix(d.scene_move.transform);
   for (const auto& l : d.lights) {
     Light light = l.light;
     light.direction = glm::normalize(light.direction);
+    if (d.scene_move.move_lights) apply_transform(scene_move, light);
     scene.lights.push_back(light);
   }
 
@@ -154,7 +156,7 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
                                           " triangles", std::to_string(scene.triangles.size() + mesh.triangles.size()));
     }
 
-    apply_transform(transform_matrix(od.transform), mesh);
+    apply_transform(scene_move * transform_matrix(od.transform), mesh);
     if (!mesh.has_normals) compute_area_weighted_normals(mesh);
     if (od.smooth) {
       for (auto& m : local) m = variant(m, *od.smooth);

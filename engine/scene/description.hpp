@@ -70,6 +70,13 @@ struct ObjectDescription {
 };
 
 // A camera as written: it looks at a point or along a direction.
+// The original program's camera controls (SPEC 8): turns in degrees, moves in world units.
+struct CameraMove {
+  enum class Kind { turn_right, turn_up, roll, move_right, move_up, move_forward };
+  Kind kind = Kind::turn_right;
+  double amount = 0.0;
+};
+
 struct CameraDescription {
   Vec3 position{0.0, 0.0, 5.0};
   std::optional<Vec3> look_at;
@@ -78,6 +85,14 @@ struct CameraDescription {
   double screen_distance = 1.0;
   double screen_width = 1.0;
   int width = 320, height = 240;
+  std::vector<CameraMove> moves;  // applied in order after placing the camera
+};
+
+// The original's scene moves (SPEC 8): the whole scene rotated and moved about the world
+// origin, after each object's own transform, optionally with the lights.
+struct SceneMoveDescription {
+  Transform transform;
+  bool move_lights = false;
 };
 
 struct LightDescription {
@@ -98,9 +113,10 @@ struct SceneDescription {
   std::vector<LightDescription> lights;
   std::vector<MaterialDescription> materials;
   std::vector<ObjectDescription> objects;
+  SceneMoveDescription scene_move;
 };
 
-// The camera a description implies.
+// The camera a description implies, its moves applied.
 Camera make_camera(const CameraDescription& d);
 
 }  // namespace raystep

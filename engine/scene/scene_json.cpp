@@ -21,11 +21,16 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+constexpr std::pair<const char*, CameraMove::Kind> kCameraMoves[] = {
+    {"turn_right", CameraMove::Kind::turn_right}, {"turn_up", CameraMove::Kind::turn_up},
+    {"roll", CameraMove::Kind::roll},             {"move_right", CameraMove::Kind::move_right},
+    {"move_up", CameraMove::Kind::move_up},       {"move_forward", CameraMove::Kind::move_forward}};
+
 // ---- reading -------------------------------------------------------------------------------
 
 CameraDescription read_camera(const JsonReader& r) {
   r.warn_unknown({"position", "look_at", "direction", "up", "screen_distance", "screen_width",
-                  "width", "height"});
+                  "width", "height", "moves"});
   CameraDescription c;
   c.position = r.at("position").vec3();
   const bool has_look = r.has("look_at"), has_dir = r.has("direction");
@@ -44,6 +49,29 @@ CameraDescription read_camera(const JsonReader& r) {
   if (int64_t{c.width} * c.height > limits::kMaxImagePixels) {
     r.fail("at most " + std::to_string(limits::kMaxImagePixels) + " pixels",
            std::to_string(int64_t{c.width} * c.height));
+  }
+  if (auto moves = r.get("moves")) {
+    for (const auto& m : moves->elements(1000)) {
+      if (!m.json().is_object() || m.json().size() != 1) m.fail("an object with one camera move");
+      const std::string key = m.json().begin().key();
+      CameraMove move;
+      bool known = false;
+      for (const auto& [name, kind] : kCameraMoves) {
+        if (key == name) {
+          move.kind = kind;
+          known = true;
+        }
+      }
+      if (!known) {
+        m.fail("one of \"turn_right\", \"turn_up\", \"roll\", \"move_right\", \"move_up\", \"move_forward\"",
+               "\"" + key + "\"");
+      }
+      const bool turn = move.kind == CameraMove::Kind::turn_right || move.kind == CameraMove::Kind::turn_up ||
+                        move.kind == CameraMove::Kind::roll;
+      move.amount = turn ? m.at(key.c_str()).number_in(-1e6, 1e6)
+                         : m.at(key.c_str()).number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+      c.moves.push_back(move);
+    }
   }
   const Vec3 forward = c.look_at ? *c.look_at - c.position : *c.direction;
   if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-9) {
@@ -307,7 +335,7 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
   const JsonReader root(doc, "", file, warnings);
   if (!doc.is_object()) root.fail("a JSON object (a scene)");
   root.warn_unknown({"format", "version", "camera", "background", "ambient", "lights",
-                     "materials", "objects"});
+                     "materials", "objects", "scene_move"});
   if (auto f = root.get("format"); f && f->string() != "raystep-scene") {
     f->fail("\"raystep-scene\"");
   }
@@ -333,6 +361,11 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
   }
   auto objects = root.at("objects").elements(100000);
   for (const auto& o : objects) s.objects.push_back(read_object(o, names));
+  if (auto move = root.get("scene_move")) {
+    move->warn_unknown({"transform", "move_lights"});
+    for (const auto& step : move->at("transform").elements(1000)) s.scene_move.transform.push_back(read_step(step));
+    s.scene_move.move_lights = move->boolean_or("move_lights", false);
+  }
   return s;
 }
 
@@ -409,6 +442,21 @@ const char* step_name(TransformStep::Kind k) {
   return "";
 }
 
+ordered write_transform(const Transform& steps) {
+  ordered t = ordered::array();
+  for (const auto& step : steps) {
+    ordered e;
+    if (step.kind == TransformStep::Kind::rotate_x || step.kind == TransformStep::Kind::rotate_y ||
+        step.kind == TransformStep::Kind::rotate_z) {
+      e[step_name(step.kind)] = step.degrees;
+    } else {
+      e[step_name(step.kind)] = vec(step.value);
+    }
+    t.push_back(e);
+  }
+  return t;
+}
+
 const char* light_type_name(LightType t) {
   switch (t) {
     case LightType::omni: return "omni";
@@ -434,6 +482,15 @@ std::string scene_description_to_json(const SceneDescription& s) {
   cam["screen_width"] = s.camera.screen_width;
   cam["width"] = s.camera.width;
   cam["height"] = s.camera.height;
+  if (!s.camera.moves.empty()) {
+    ordered moves = ordered::array();
+    for (const auto& m : s.camera.moves) {
+      for (const auto& [name, kind] : kCameraMoves) {
+        if (kind == m.kind) moves.push_back({{name, m.amount}});
+      }
+    }
+    cam["moves"] = moves;
+  }
   root["camera"] = cam;
   root["background"] = vec(s.background);
   root["ambient"] = vec(s.ambient);
@@ -473,25 +530,16 @@ std::string scene_description_to_json(const SceneDescription& s) {
     if (const auto* sh = std::get_if<Shape>(&o.geometry)) j["shape"] = write_shape(*sh);
     j["material"] = o.material;
     if (o.smooth) j["smooth"] = *o.smooth;
-    if (!o.transform.empty()) {
-      ordered t = ordered::array();
-      for (const auto& step : o.transform) {
-        ordered e;
-        if (step.kind == TransformStep::Kind::rotate_x || step.kind == TransformStep::Kind::rotate_y ||
-            step.kind == TransformStep::Kind::rotate_z) {
-          e[step_name(step.kind)] = step.degrees;
-        } else {
-          e[step_name(step.kind)] = vec(step.value);
-        }
-        t.push_back(e);
-      }
-      j["transform"] = t;
-    }
+    if (!o.transform.empty()) j["transform"] = write_transform(o.transform);
     j["refraction_index"] = o.refraction_index;
     j["attenuation"] = o.attenuation;
     objects.push_back(j);
   }
   root["objects"] = objects;
+  if (!s.scene_move.transform.empty() || s.scene_move.move_lights) {
+    root["scene_move"] = {{"transform", write_transform(s.scene_move.transform)},
+                          {"move_lights", s.scene_move.move_lights}};
+  }
   return root.dump(2) + "\n";
 }
 
