@@ -9,7 +9,7 @@ namespace raystep::cli {
 ProgressBar::ProgressBar(bool enabled)
     : enabled_(enabled && ::isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
 
-void ProgressBar::update(int rows_done, int rows_total, const RayCounts&) {
+void ProgressBar::update(int rows_done, int rows_total, uint64_t rays) {
   if (!enabled_) return;
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (elapsed < 1.0) return;
@@ -18,8 +18,9 @@ void ProgressBar::update(int rows_done, int rows_total, const RayCounts&) {
   const double left = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
   std::string bar(filled, '#');
   bar.resize(width, '.');
-  std::fprintf(stderr, "\r[%s] %3d%%  rows %d/%d  %.1f s elapsed, %.1f s left ", bar.c_str(),
-               static_cast<int>(fraction * 100), rows_done, rows_total, elapsed, left);
+  std::fprintf(stderr, "\r[%s] %3d%%  rows %d/%d  %.2f Mrays/s  %.1f s elapsed, %.1f s left ",
+               bar.c_str(), static_cast<int>(fraction * 100), rows_done, rows_total,
+               rays / elapsed / 1e6, elapsed, left);
   std::fflush(stderr);
   drawn_ = true;
 }

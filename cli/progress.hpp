@@ -11,7 +11,7 @@ namespace raystep::cli {
 class ProgressBar {
  public:
   explicit ProgressBar(bool enabled);
-  void update(int rows_done, int rows_total, const RayCounts& sample);
+  void update(int rows_done, int rows_total, uint64_t rays_so_far);
   void finish();  // clears the bar's line
 
  private:

@@ -58,7 +58,7 @@ int run_render(const RenderArgs& a) {
   ProgressBar bar(!a.quiet);
   RenderControl control;
   control.cancel = interrupt_flag();
-  control.progress = [&](int done, int total, const RayCounts& c) { bar.update(done, total, c); };
+  control.progress = [&](int done, int total, uint64_t rays) { bar.update(done, total, rays); };
   RenderStats stats;
   const Image image = render_image(scene, *accel, options, textures, &stats, control);
   bar.finish();

@@ -57,6 +57,7 @@ Image render_image(const Scene& scene, const Accelerator& accel, const RenderOpt
   tbb::combinable<RayCounts> counts;
   std::atomic<int> rows_done{0};  // counted in tile rows' worth of pixels
   std::atomic<int64_t> pixels_done{0};
+  std::atomic<uint64_t> rays_done{0};
   std::mutex report_mutex;
   std::vector<std::pair<int, int>> bad;
   constexpr int kTile = 16;
@@ -67,6 +68,7 @@ Image render_image(const Scene& scene, const Accelerator& accel, const RenderOpt
         [&](const tbb::blocked_range2d<int>& r) {
           if (control.cancel && control.cancel->load(std::memory_order_relaxed)) return;
           RayCounts& local = counts.local();
+          const uint64_t rays_before = local.total();
           for (int y = r.rows().begin(); y < r.rows().end(); ++y) {
             for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
               const Color c = tracer.pixel(x, y, local);
@@ -78,13 +80,14 @@ Image render_image(const Scene& scene, const Accelerator& accel, const RenderOpt
               image.set(x, y, c);
             }
           }
+          const uint64_t rays = rays_done += local.total() - rays_before;
           const int64_t done = pixels_done += int64_t(r.rows().size()) * r.cols().size();
           if (control.progress) {
             const int rows = static_cast<int>(done / width);
             std::unique_lock lock(report_mutex, std::try_to_lock);
             if (lock.owns_lock() && rows > rows_done.load()) {
               rows_done = rows;
-              control.progress(rows, height, local);
+              control.progress(rows, height, rays);
             }
           }
         },

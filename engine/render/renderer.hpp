@@ -24,8 +24,9 @@ struct RenderStats {
 };
 
 struct RenderControl {
-  // Called now and then from one thread with the number of rows done, of `total`.
-  std::function<void(int rows_done, int total, const RayCounts& so_far)> progress;
+  // Called now and then from one thread with the number of rows done, of `total`, and the
+  // number of rays cast so far (all threads).
+  std::function<void(int rows_done, int total, uint64_t rays_so_far)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set to stop early; the image is then incomplete
 };
 
