@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_position.hpp"
 #include "scene/json_reader.hpp"  // describe_json, json_pointer_token: the engine's wording
 
 namespace raystep::inspect {
@@ -113,18 +114,6 @@ class Value {
   const std::string& file_;
 };
 
-std::string line_and_column(const std::string& text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
 
 constexpr int64_t kMaxIndex = std::numeric_limits<int32_t>::max();
 

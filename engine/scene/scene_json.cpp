@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/text_position.hpp"
 #include "core/temp_file.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/limits.hpp"
@@ -292,19 +293,6 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   return o;
 }
 
-// nlohmann reports a syntax error by byte offset; people read lines and columns.
-std::string line_and_column(const std::string& text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
 
 }  // namespace
 
