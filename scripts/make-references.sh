@@ -16,6 +16,7 @@ render 03-reflection reflection
 render 04-refraction refraction
 render 05-shading shading
 render 06-shadows shadows
+render 07-hierarchies hierarchies
 
 # The inspector screenshot of each lesson's traced pixel (section 5): the README's own trace
 # and raystep-inspect commands, with the picture written into the lesson's folder.

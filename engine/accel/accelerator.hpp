@@ -55,6 +55,10 @@ class Accelerator {
   virtual ~Accelerator() = default;
   virtual std::string name() const = 0;
 
+  // The engine's triangle test this search confirms its hits with, when it uses one of them:
+  // the tracer then needs no second test to make the hit exact. Embree has its own.
+  virtual std::optional<TriangleTest> triangle_test() const { return std::nullopt; }
+
   virtual std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                                      TraversalObserver* observer = nullptr) const = 0;
 

@@ -9,6 +9,7 @@ class BruteForce final : public Accelerator {
  public:
   BruteForce(const Scene& scene, TriangleTest test) : scene_(scene), test_(test) {}
   std::string name() const override { return "brute"; }
+  std::optional<TriangleTest> triangle_test() const override { return test_; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;
   void all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,

@@ -23,7 +23,12 @@
 // ray from the signs of its direction (the traversal is compiled once per octant); the
 // children a ray meets are entered nearest first, the others pushed with their entry
 // distances, and popped entries that begin beyond the nearest hit so far are skipped. Shadow
-// feelers (all_hits) use the same traversal without shrinking the segment.
+// feelers (all_hits) need every hit, not the nearest: they take the children in any order and
+// never shrink the segment.
+// Build: SAH with 32 bins on large nodes, 16 below 4,096 triangles, an exact sweep below 16;
+// leaves of up to 4 triangles (16 when they cannot be split). The top of the tree is split in
+// parallel TBB tasks and the subtrees built in parallel; the tree is the same for any number
+// of threads.
 //
 // Exactness: the boxes only decide which triangles are tested, and they are conservative
 // (rounded outwards, and widened per ray by a bound on the float error). Each triangle is
@@ -112,6 +117,7 @@ class Bvh final : public Accelerator {
   explicit Bvh(const Scene& scene, int threads = 0);
 
   std::string name() const override { return "bvh"; }
+  std::optional<TriangleTest> triangle_test() const override { return TriangleTest::frame; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;
   void all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,

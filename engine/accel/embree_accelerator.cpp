@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -69,6 +70,9 @@ struct CollectContext {
   RTCIntersectContext base;
   const std::function<bool(const Hit&)>* visit;
   bool stopped;
+  // A high-quality build may put one triangle in several leaves (spatial splits), and the
+  // filter is called for each copy: report every triangle once.
+  std::vector<uint32_t> seen;
 };
 
 void collect(const RTCFilterFunctionNArguments* args) {
@@ -81,6 +85,11 @@ void collect(const RTCFilterFunctionNArguments* args) {
   h.u = RTCHitN_u(const_cast<RTCHitN*>(hit), args->N, 0);
   h.v = RTCHitN_v(const_cast<RTCHitN*>(hit), args->N, 0);
   h.triangle = RTCHitN_primID(const_cast<RTCHitN*>(hit), args->N, 0);
+  if (std::find(ctx->seen.begin(), ctx->seen.end(), h.triangle) != ctx->seen.end()) {
+    args->valid[0] = 0;  // a copy of a triangle already reported
+    return;
+  }
+  ctx->seen.push_back(h.triangle);
   if ((*ctx->visit)(h)) {
     args->valid[0] = 0;  // reject this hit, so that Embree goes on looking for others
   } else {

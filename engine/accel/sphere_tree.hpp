@@ -55,6 +55,7 @@ class SphereTree final : public Accelerator {
   SphereTree(const Scene& scene, TriangleTest test, bool nearest_first);
 
   std::string name() const override { return "spheres"; }
+  std::optional<TriangleTest> triangle_test() const override { return test_; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;
   void all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,

@@ -11,13 +11,15 @@ namespace raystep {
 class TriangleTester {
  public:
   TriangleTester(const RayQuery& query, TriangleTest test)
-      : query_(query), test_(test), sheared_(query.ray) {}
+      : query_(query), test_(test) {
+    if (test == TriangleTest::watertight) sheared_.emplace(query.ray);  // set up once per ray
+  }
 
   std::optional<TriangleHit> operator()(const Vec3& a, const Vec3& b, const Vec3& c) const {
     switch (test_) {
       case TriangleTest::world: return intersect_triangle_world(query_.ray, a, b, c);
       case TriangleTest::frame: return intersect_triangle_frame(query_.frame, a, b, c);
-      case TriangleTest::watertight: return intersect_triangle_watertight(sheared_, a, b, c);
+      case TriangleTest::watertight: return intersect_triangle_watertight(*sheared_, a, b, c);
     }
     return std::nullopt;
   }
@@ -25,7 +27,7 @@ class TriangleTester {
  private:
   const RayQuery& query_;
   TriangleTest test_;
-  ShearedRay sheared_;
+  std::optional<ShearedRay> sheared_;
 };
 
 }  // namespace raystep

@@ -143,9 +143,10 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
     return finish(scene_.background * result.attenuation);
   }
   // Every accelerator finds the triangle; the stage's own test gives the distance and the
-  // barycentric coordinates, so the image does not depend on which accelerator searched.
+  // barycentric coordinates, so the image does not depend on which accelerator searched
+  // (a search that already used the stage's test, like brute force, needs no second one).
   const Triangle& tri = scene_.triangles[hit->triangle];
-  {
+  if (accel_.triangle_test() != test_) {
     const TriangleTester test(query, test_);
     if (auto h = test(scene_.vertex(hit->triangle, 0), scene_.vertex(hit->triangle, 1),
                       scene_.vertex(hit->triangle, 2))) {

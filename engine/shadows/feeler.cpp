@@ -28,6 +28,7 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
                          TraversalObserver* observer) {
   FeelerResult r;
   const TriangleTester exact(query, test);
+  const bool confirm = accel.triangle_test() != test;  // else the search's hits are exact already
   struct Crossing {
     double t;
     uint32_t triangle;
@@ -37,10 +38,14 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
   accel.all_hits(
       query,
       [&](const Hit& h) {
-        const auto confirmed = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
-                                     scene.vertex(h.triangle, 2));
-        if (!confirmed || confirmed->t >= query.t_max) return true;  // a float near-miss: not a blocker
-        crossings.push_back({confirmed->t, h.triangle});
+        double t = h.t;
+        if (confirm) {
+          const auto confirmed = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
+                                       scene.vertex(h.triangle, 2));
+          if (!confirmed || confirmed->t >= query.t_max) return true;  // a float near-miss: not a blocker
+          t = confirmed->t;
+        }
+        crossings.push_back({t, h.triangle});
         if (surface_transmission(scene, model, h.triangle, query.ray.direction) <= 0.0) opaque = true;
         return !opaque;
       },

@@ -25,7 +25,7 @@ std::vector<std::string> commands_in(const fs::path& readme) {
       in_block = !in_block;
       continue;
     }
-    if (in_block && line.rfind("./build/bin/raystep", 0) == 0) out.push_back(line);
+    if (in_block && line.rfind("./build/bin/raystep ", 0) == 0) out.push_back(line);  // not raystep-bench
   }
   return out;
 }

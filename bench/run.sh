@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Runs the benchmarks (bench/README.md):
+#   bench/run.sh                 all three
+#   bench/run.sh throughput      nearest-hit queries per second, BVH build speed and memory
+#   bench/run.sh render          the showcase against POV-Ray, and 2 threads against 1
+#   bench/run.sh experiments     the three experiments of SPEC section 9, with plots
+# Each writes CSV files under bench/results/, prints a short summary and records its figures
+# in bench/results/summary.json. About 5 minutes in all on a 2-core machine; not run by CI.
+# RAYSTEP_BUILD names the build folder (default: build); RAYSTEP_BENCH_QUICK=1 makes a short
+# smoke run whose figures mean nothing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${RAYSTEP_BUILD:-build}
+results=bench/results
+what=${1:-all}
+case "$what" in
+  all | throughput | render | experiments) ;;
+  *) echo "usage: bench/run.sh [throughput|render|experiments]" >&2; exit 2 ;;
+esac
+
+# Build what the benchmarks need (configuring build/ with the default preset if need be).
+if [ ! -f "$build/build.ninja" ]; then
+  if [ "$build" = build ]; then cmake --preset default >/dev/null; else
+    echo "bench/run.sh: $build is not a configured build folder" >&2; exit 1
+  fi
+fi
+cmake --build "$build" --target raystep raystep-bench raystep-pov-export >/dev/null
+bench="$build/bin/raystep-bench"
+quick=()
+if [ "${RAYSTEP_BENCH_QUICK:-0}" = 1 ]; then quick=(--quick); fi
+mkdir -p "$results"
+
+if [ -n "$(command -v nproc)" ] && [ -r /proc/loadavg ]; then
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  echo "bench/run.sh: $(nproc) cores, load average $load (timings are only as quiet as the machine)"
+fi
+start=$(date +%s)
+run() { "$bench" "$1" --out "$results" "${quick[@]}" "${@:2}"; }
+
+if [ "$what" = all ] || [ "$what" = throughput ]; then run throughput; fi
+if [ "$what" = all ] || [ "$what" = render ]; then run render; fi
+if [ "$what" = all ] || [ "$what" = experiments ]; then
+  run experiments
+  if command -v gnuplot >/dev/null; then
+    gnuplot -e "dir='$results'" bench/plots.gp
+    echo "  plots: $results/experiment1.png, experiment2.png, experiment3.png"
+    # Lesson 7 shows the plots: copied there by this script, never drawn by hand. A quick run's
+    # figures mean nothing, so they are not copied.
+    if [ ${#quick[@]} -eq 0 ]; then
+      for k in 1 2 3; do cp "$results/experiment$k.png" "lessons/07-hierarchies/experiment$k.png"; done
+      echo "  copied to lessons/07-hierarchies/"
+    fi
+  else
+    echo "  gnuplot is not installed: no plots (apt-get install gnuplot-nox)"
+  fi
+fi
+echo "bench/run.sh: done in $(( $(date +%s) - start )) s; figures in $results/summary.json"
