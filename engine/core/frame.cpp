@@ -7,11 +7,20 @@ namespace raystep {
 
 Frame::Frame() : m_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0} {}
 
+namespace {
+double safe_length(double a, double b) {
+  const double sq = a * a + b * b;
+  if (sq > 1e-300 && sq < 1e300) return std::sqrt(sq);
+  return std::hypot(a, b);
+}
+}  // namespace
+
 Frame Frame::from_direction(const Vec3& d) {
-  // hypot, not sqrt(x*x + y*y): the squares of very small or very large components would
-  // lose their precision or overflow.
-  const double r = std::hypot(d.x, d.y);  // length of d's shadow on the XY plane
-  const double len = std::hypot(r, d.z);
+  // sqrt(x*x + y*y) is exact enough and fast for the directions rays have; only where the
+  // squares would lose their precision or overflow (components below 1e-150 or above 1e150)
+  // is the slower std::hypot needed.
+  const double r = safe_length(d.x, d.y);  // length of d's shadow on the XY plane
+  const double len = safe_length(r, d.z);
   assert(len > 0.0 && "a frame needs a non-zero direction");
 
   // Step 1, rotate about OZ by alpha so that d falls into the YZ plane (its x becomes 0):
