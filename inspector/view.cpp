@@ -69,11 +69,12 @@ const char* const kViewNames[] = {"camera", "top", "side", "fit"};
 
 void set_color(vtkProperty* p, const Color& c) { p->SetColor(c.r, c.g, c.b); }
 
-vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data, bool cell_colors) {
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(data);
-  if (cell_colors) {
-    mapper->SetScalarModeToUseCellData();
+// An actor for a mapper whose colours, when `colored`, are the RGB scalars of its cells
+// (cell_data) or points (else); otherwise the actor's own colour.
+vtkSmartPointer<vtkActor> actor_of(vtkPolyDataMapper* mapper, bool colored, bool cell_data) {
+  if (colored) {
+    if (cell_data) mapper->SetScalarModeToUseCellData();
+    else mapper->SetScalarModeToUsePointData();
     mapper->SetColorModeToDirectScalars();
     mapper->ScalarVisibilityOn();
   } else {
@@ -84,19 +85,16 @@ vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data, bool cell_colors) {
   return a;
 }
 
+vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data, bool cell_colors) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  return actor_of(mapper, cell_colors, true);
+}
+
 vtkSmartPointer<vtkActor> actor_for_port(vtkAlgorithmOutput* port, bool point_colors) {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(port);
-  if (point_colors) {
-    mapper->SetScalarModeToUsePointData();
-    mapper->SetColorModeToDirectScalars();
-    mapper->ScalarVisibilityOn();
-  } else {
-    mapper->ScalarVisibilityOff();
-  }
-  auto a = vtkSmartPointer<vtkActor>::New();
-  a->SetMapper(mapper);
-  return a;
+  return actor_of(mapper, point_colors, false);
 }
 
 void set_input(vtkActor* a, vtkPolyData* data) {

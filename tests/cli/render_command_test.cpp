@@ -21,7 +21,7 @@ using test::output_dir;
 using test::run_command;
 using test::source_path;
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string quoted(const std::string& s) { return test::shell_quote(s); }
 
 std::string raystep() { return quoted(bin_path("raystep")); }
 

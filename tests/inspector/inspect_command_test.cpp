@@ -30,7 +30,7 @@ using test::output_dir;
 using test::run_command;
 using test::source_path;
 
-std::string sh_quote(const std::string& s) { return "'" + s + "'"; }
+std::string sh_quote(const std::string& s) { return test::shell_quote(s); }
 std::string inspect() { return sh_quote(bin_path("raystep-inspect")); }
 bool inspector_built() { return fs::exists(bin_path("raystep-inspect")); }
 

@@ -11,4 +11,7 @@ struct RunResult {
 
 RunResult run_command(const std::string& command);
 
+// A word for the shell, in single quotes (paths with spaces stay one word).
+inline std::string shell_quote(const std::string& s) { return "'" + s + "'"; }
+
 }  // namespace raystep::test
