@@ -69,13 +69,17 @@ void write_image(const std::string& path, const Image& image) {
   temp.commit();
 }
 
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path, int max_side) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw InputError(path, "", "an image file", "a directory");
   if (!fs::exists(path, ec)) throw InputError(path, "", "an image file", "no such file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw InputError(path, "", "an image OpenImageIO can read", OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width > max_side || spec.height > max_side) {
+    throw InputError(path, "", "an image of at most " + std::to_string(max_side) + " pixels a side",
+                     std::to_string(spec.width) + "x" + std::to_string(spec.height));
+  }
   const int channels = spec.nchannels;
   std::vector<float> pixels(static_cast<size_t>(spec.width) * spec.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data())) {

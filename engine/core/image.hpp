@@ -36,8 +36,9 @@ class Image {
 void write_image(const std::string& path, const Image& image);
 
 // Reads any image OpenImageIO knows as linear RGB (grey is copied to all three channels,
-// alpha dropped). Throws InputError naming the file when it cannot.
-Image read_image(const std::string& path);
+// alpha dropped). Throws InputError naming the file when it cannot, or when a side is above
+// max_side -- checked from the file's header, before any pixel memory is allocated.
+Image read_image(const std::string& path, int max_side = 1 << 30);
 
 // True when OpenImageIO has a writer for the extension of `path`.
 bool can_write_image(const std::string& path);

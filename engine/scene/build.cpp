@@ -83,16 +83,11 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
       if (it == texture_index.end()) {
         Image image;
         try {
-          image = read_image(path);
+          image = read_image(path, limits::kMaxTextureSide);  // the limit checked before reading
         } catch (const InputError& e) {
           throw InputError(d.file, "/materials/" + std::to_string(i) + "/texture",
-                           "a readable texture image", "'" + path + "': " + e.found());
-        }
-        if (image.width() > limits::kMaxTextureSide || image.height() > limits::kMaxTextureSide) {
-          throw InputError(d.file, "/materials/" + std::to_string(i) + "/texture",
-                           "a texture of at most " + std::to_string(limits::kMaxTextureSide) +
-                               " texels a side",
-                           std::to_string(image.width()) + "x" + std::to_string(image.height()));
+                           e.expected().rfind("an image of at most", 0) == 0 ? e.expected() : "a readable texture image",
+                           "'" + path + "': " + e.found());
         }
         scene.textures.push_back({path, std::move(image)});
         it = texture_index.emplace(path, int(scene.textures.size() - 1)).first;
