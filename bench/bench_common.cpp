@@ -101,7 +101,10 @@ void frame_scene(Scene& scene, double fill) {
   if (!scene.lights.empty()) scene.lights[0].position = center + Vec3(dist * 0.6, dist * 0.8, dist);
 }
 
-Scene bunny_scene(int width, int height) {
+namespace {
+// One diffuse object under one light, the camera framing it: the benchmarks' standard scene.
+Scene one_object_scene(const std::string& name, std::variant<MeshFile, Shape, InlineMesh> geometry,
+                       int width, int height) {
   SceneDescription d;
   d.camera.width = width;
   d.camera.height = height;
@@ -109,8 +112,8 @@ Scene bunny_scene(int width, int height) {
   m.material = diffuse_material();
   d.materials.push_back(m);
   ObjectDescription o;
-  o.name = "bunny";
-  o.geometry = MeshFile{kBunnyPath};
+  o.name = name;
+  o.geometry = std::move(geometry);
   o.material = m.material.name;
   d.objects.push_back(o);
   LightDescription l;
@@ -119,6 +122,11 @@ Scene bunny_scene(int width, int height) {
   Scene s = build_scene(d);
   frame_scene(s, 0.9);
   return s;
+}
+}  // namespace
+
+Scene bunny_scene(int width, int height) {
+  return one_object_scene("bunny", MeshFile{kBunnyPath}, width, height);
 }
 
 Scene small_bunny_scene(int width, int height, size_t target) {
@@ -167,25 +175,9 @@ Scene small_bunny_scene(int width, int height, size_t target) {
 }
 
 Scene sphere_scene(int levels, int width, int height) {
-  SceneDescription d;
-  d.camera.width = width;
-  d.camera.height = height;
-  MaterialDescription m;
-  m.material = diffuse_material();
-  d.materials.push_back(m);
-  ObjectDescription o;
-  o.name = "ball";
   SphereShape shape;
   shape.subdivisions = levels;
-  o.geometry = Shape{shape};
-  o.material = m.material.name;
-  d.objects.push_back(o);
-  LightDescription l;
-  l.light.intensity = Color(0.9);
-  d.lights.push_back(l);
-  Scene s = build_scene(d);
-  frame_scene(s, 0.9);
-  return s;
+  return one_object_scene("ball", Shape{shape}, width, height);
 }
 
 Scene triangle_soup_scene(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& eye, const Vec3& target,
