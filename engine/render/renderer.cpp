@@ -2,17 +2,14 @@
 
 #include <tbb/blocked_range2d.h>
 #include <tbb/combinable.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <chrono>
 #include <cmath>
 #include <mutex>
-#include <stdexcept>
 #include <thread>
 
-#include "accel/brute_force.hpp"
 #include "accel/factory.hpp"
 
 namespace raystep {
