@@ -198,14 +198,7 @@ class Splitter {
         }
       }
     }
-    if (best_axis < 0) {
-      mid = count <= kHardLeaf ? kLeafMarker : t.begin;
-      return false;
-    }
-    if (leaf_is_cheaper(t, best)) {
-      mid = kLeafMarker;
-      return false;
-    }
+    if (declines_split(t, best_axis, best, mid)) return false;
     // Partition, gathering each side's bounds on the way.
     const int k = best_axis;
     Prim* l = prims_.data() + t.begin;
@@ -222,6 +215,21 @@ class Splitter {
     }
     mid = static_cast<uint32_t>(l - prims_.data());
     return true;
+  }
+
+  // Both SAH searches end the same way: no plane found (a leaf if small enough, else mid =
+  // begin asks for the median split), or a leaf cheaper than the best split. True: no split.
+  bool declines_split(const Task& t, int best_axis, float best, uint32_t& mid) const {
+    const uint32_t count = t.end - t.begin;
+    if (best_axis < 0) {
+      mid = count <= kHardLeaf ? kLeafMarker : t.begin;
+      return true;
+    }
+    if (leaf_is_cheaper(t, best)) {
+      mid = kLeafMarker;
+      return true;
+    }
+    return false;
   }
 
   bool leaf_is_cheaper(const Task& t, float best) const {
@@ -269,14 +277,7 @@ class Splitter {
         }
       }
     }
-    if (best_axis < 0) {
-      mid = count <= kHardLeaf ? kLeafMarker : t.begin;
-      return false;
-    }
-    if (leaf_is_cheaper(t, best)) {
-      mid = kLeafMarker;
-      return false;
-    }
+    if (declines_split(t, best_axis, best, mid)) return false;
     const int k = best_axis;
     std::sort(first, first + count, [&](const Prim& a, const Prim& b) { return before(a, b, k); });
     mid = t.begin + best_split;

@@ -32,6 +32,7 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
   struct Crossing {
     double t;
     uint32_t triangle;
+    double transmission;  // computed once: it costs a Fresnel evaluation
   };
   std::vector<Crossing> crossings;
   bool opaque = false;
@@ -45,8 +46,9 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
           if (!confirmed || confirmed->t >= query.t_max) return true;  // a float near-miss: not a blocker
           t = confirmed->t;
         }
-        crossings.push_back({t, h.triangle});
-        if (surface_transmission(scene, model, h.triangle, query.ray.direction) <= 0.0) opaque = true;
+        const double k = surface_transmission(scene, model, h.triangle, query.ray.direction);
+        crossings.push_back({t, h.triangle, k});
+        if (k <= 0.0) opaque = true;
         return !opaque;
       },
       counts, observer);
@@ -69,7 +71,7 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
                                c.t - crossings[i - 1].t <= 1e-9 * (1.0 + c.t);
     if (same_crossing) continue;
     r.blockers.push_back(c.triangle);
-    r.transmittance *= surface_transmission(scene, model, c.triangle, query.ray.direction);
+    r.transmittance *= c.transmission;
   }
   return r;
 }
