@@ -5,7 +5,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TBB REQUIRED)
 
-set(folders core scene geometry optics shading shadows accel render trace)
+set(folders core scene geometry optics shading shadows accel render trace plugins)
 set(sources)
 foreach(folder ${folders})
   file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)

@@ -22,6 +22,7 @@ enum class TriangleTest {
   world,       // Moller-Trumbore in world space (stage primary)
   frame,       // the coursework's 2-D test in the ray frame (stage frames and later)
   watertight,  // the sheared form of the same 2-D test
+  student,     // the frame test of a student's lesson 2, plugged in (plugins/plug_ins.hpp)
 };
 
 struct RayQuery {

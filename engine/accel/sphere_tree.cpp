@@ -4,45 +4,10 @@
 #include <array>
 
 #include "accel/triangle_tester.hpp"
-#include "geometry/sphere_frame.hpp"
+#include "plugins/plug_ins.hpp"
 #include "scene/scene.hpp"
 
 namespace raystep {
-
-namespace {
-
-using TriangleSphere = BoundingSphere;
-
-// Step 1: the sphere of one triangle, from the centre of its bounding box.
-TriangleSphere triangle_sphere(const Scene& s, uint32_t t) {
-  return triangle_bounding_sphere(s.vertex(t, 0), s.vertex(t, 1), s.vertex(t, 2));
-}
-
-// The node's sphere: centred on the bounding box of the triangles' spheres, just big enough to
-// hold every one of them.
-TriangleSphere enclosing(const std::vector<TriangleSphere>& spheres, const uint32_t* tris, size_t n) {
-  Vec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  for (size_t i = 0; i < n; ++i) {
-    const auto& s = spheres[tris[i]];
-    lo = glm::min(lo, s.center - s.radius);
-    hi = glm::max(hi, s.center + s.radius);
-  }
-  const Vec3 center = (lo + hi) * 0.5;
-  double r = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const auto& s = spheres[tris[i]];
-    r = std::max(r, glm::length(s.center - center) + s.radius);
-  }
-  return {center, r};
-}
-
-}  // namespace
-
-BoundingSphere triangle_bounding_sphere(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 center = (glm::min(a, glm::min(b, c)) + glm::max(a, glm::max(b, c))) * 0.5;
-  const double r = std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
-  return {center, r};
-}
 
 SphereTree::SphereTree(const Scene& scene, TriangleTest test, bool nearest_first)
     : scene_(scene), test_(test), nearest_first_(nearest_first) {
@@ -52,8 +17,8 @@ SphereTree::SphereTree(const Scene& scene, TriangleTest test, bool nearest_first
 void SphereTree::build() {
   const auto n = static_cast<uint32_t>(scene_.triangles.size());
   if (n == 0) return;
-  std::vector<TriangleSphere> spheres(n);
-  for (uint32_t t = 0; t < n; ++t) spheres[t] = triangle_sphere(scene_, t);
+  std::vector<BoundingSphere> spheres(n);
+  for (uint32_t t = 0; t < n; ++t) spheres[t] = plugged::triangle_sphere(scene_.vertex(t, 0), scene_.vertex(t, 1), scene_.vertex(t, 2));
 
   // Work list of nodes to split, each with the triangles it was given (breadth first, so the
   // children of a node are contiguous in nodes_).
@@ -72,30 +37,31 @@ void SphereTree::build() {
     Pending work = std::move(queue[q]);
     Node node;
     node.level = nodes_[work.node].level;
-    const auto s = enclosing(spheres, work.tris.data(), work.tris.size());
+    std::vector<BoundingSphere> own_spheres(work.tris.size());
+    for (size_t i = 0; i < work.tris.size(); ++i) own_spheres[i] = spheres[work.tris[i]];
+    const BoundingSphere s = plugged::node_sphere(own_spheres);
     node.center = s.center;
     node.radius = s.radius;
 
     // Step 2: big triangles stay here; the rest go to the octant of their sphere's centre.
     std::vector<uint32_t> own;
     std::array<std::vector<uint32_t>, 8> octant;
-    if (work.tris.size() > 1 && node.level < kMaxLevel) {
+    const bool may_split = work.tris.size() > 1 && node.level < kMaxLevel;
+    if (may_split) {
       for (uint32_t t : work.tris) {
         const auto& ts = spheres[t];
-        if (is_big_for_node(ts.radius, node.radius)) {
+        if (plugged::is_big(ts.radius, node.radius)) {
           own.push_back(t);
           continue;
         }
-        const int k = (ts.center.x > node.center.x ? 1 : 0) | (ts.center.y > node.center.y ? 2 : 0) |
-                      (ts.center.z > node.center.z ? 4 : 0);
-        octant[k].push_back(t);
+        const int k = plugged::octant(ts.center, node.center);
+        octant[static_cast<size_t>(k) & 7u].push_back(t);
       }
     }
     const size_t to_split = work.tris.size() - own.size();
-    const bool progress = std::none_of(octant.begin(), octant.end(), [&](const auto& o) {
-      return o.size() == to_split;
-    });
-    if (work.tris.size() <= 1 || node.level >= kMaxLevel || (to_split > 0 && !progress)) {
+    size_t fullest = 0;
+    for (const auto& o : octant) fullest = std::max(fullest, o.size());
+    if (!may_split || plugged::stays_leaf(work.tris.size(), to_split, fullest)) {
       // A leaf: all its triangles in its own list.
       own = std::move(work.tris);
       for (auto& o : octant) o.clear();
@@ -161,7 +127,7 @@ void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
     const Node& node = nodes_[index];
     // Step 3: the sphere test in the ray frame.
     const Vec3 c = entry.known ? entry.center : f.apply_point(node.center);
-    const bool hit = ray_frame_hits_sphere(c, node.radius) && c.z - node.radius < query.t_max;
+    const bool hit = plugged::sphere_hit(c, node.radius, query.t_max);
     ++counts.nodes;
     if (observer) observer->sphere_tested(index, hit);
     if (!hit) continue;

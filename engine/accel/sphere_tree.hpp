@@ -13,26 +13,17 @@
 //  3. Traversal: a ray that misses a node's sphere skips the whole node; otherwise the node's
 //     own (big) triangles are tested, then its children (or, in a leaf, its triangles).
 //
+// Each rule is one function of accel/sphere_tree_rules.hpp, called through the plug-in points
+// (plugins/plug_ins.hpp) so that a student's rules build the tree in raystep-student.
 // The sphere test runs in the ray's frame (geometry/sphere_frame.hpp). Children are visited in
 // the order they were stored (the original), or nearest first, skipping any child whose sphere
 // begins beyond the nearest hit found so far (a documented improvement: --sphere-order).
 #include <vector>
 
 #include "accel/accelerator.hpp"
+#include "accel/sphere_tree_rules.hpp"
 
 namespace raystep {
-
-// Step 1 for one triangle: the centre of its axis-aligned bounding box, and the largest distance
-// from that centre to a corner (the exercise of lesson 7 asks for this function).
-struct BoundingSphere {
-  Vec3 center{0.0};
-  double radius = 0.0;
-};
-BoundingSphere triangle_bounding_sphere(const Vec3& a, const Vec3& b, const Vec3& c);
-
-// Whether a triangle of sphere radius r is "big" for a node of radius R: r > R / 4. Big
-// triangles stay in the node's own list instead of going down to an octant.
-inline bool is_big_for_node(double triangle_radius, double node_radius) { return triangle_radius > node_radius / 4; }
 
 struct SphereTreeStats {
   size_t nodes = 0, leaves = 0;

@@ -5,6 +5,7 @@
 #include "geometry/triangle_frame.hpp"
 #include "geometry/triangle_watertight.hpp"
 #include "geometry/triangle_world.hpp"
+#include "plugins/plug_ins.hpp"
 
 namespace raystep {
 
@@ -20,6 +21,10 @@ class TriangleTester {
       case TriangleTest::world: return intersect_triangle_world(query_.ray, a, b, c);
       case TriangleTest::frame: return intersect_triangle_frame(query_.frame, a, b, c);
       case TriangleTest::watertight: return intersect_triangle_watertight(*sheared_, a, b, c);
+      case TriangleTest::student: {
+        const Frame& f = query_.frame;
+        return plugged::triangle_in_frame(f.apply_point(a), f.apply_point(b), f.apply_point(c));
+      }
     }
     return std::nullopt;
   }

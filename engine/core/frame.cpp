@@ -7,6 +7,12 @@ namespace raystep {
 
 Frame::Frame() : m_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0} {}
 
+Frame Frame::from_rows(const std::array<double, 12>& rows) {
+  Frame f;
+  f.m_ = rows;
+  return f;
+}
+
 namespace {
 double safe_length(double a, double b) {
   const double sq = a * a + b * b;
@@ -44,8 +50,12 @@ Frame Frame::from_direction(const Vec3& d) {
 }
 
 Frame Frame::from_ray(const Vec3& origin, const Vec3& direction) {
-  Frame f = from_direction(direction);
+  return from_direction(direction).placed_at(origin);
+}
+
+Frame Frame::placed_at(const Vec3& origin) const {
   // M = R * T(-origin): the translation column becomes -R * origin.
+  Frame f = *this;
   for (int row = 0; row < 3; ++row) {
     f.m_[row * 4 + 3] = -(f.m_[row * 4 + 0] * origin.x + f.m_[row * 4 + 1] * origin.y +
                           f.m_[row * 4 + 2] * origin.z);

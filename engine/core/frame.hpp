@@ -23,11 +23,18 @@ class Frame {
   // The identity: the frame is the world itself.
   Frame();
 
+  // A frame from its twelve numbers, three rows of four, row by row (as elements() returns
+  // them): how a student's from_direction and compose of lesson 2 build the frames they return.
+  static Frame from_rows(const std::array<double, 12>& rows);
+
   // The frame at `origin` whose +Z points along `direction` (need not be unit, must not be 0):
   // translate by -origin, rotate about OZ by alpha, then about OX by beta (SPEC 3).
   static Frame from_ray(const Vec3& origin, const Vec3& direction);
   // The same rotation with no translation (the original's "frame from a direction").
   static Frame from_direction(const Vec3& direction);
+  // The same rotation, with the frame's origin moved to `origin` (world): the translation
+  // column becomes -R origin. from_ray(o, d) is from_direction(d).placed_at(o).
+  Frame placed_at(const Vec3& origin) const;
   // Translation by -offset along the current frame's Z: the frame moved forward by z.
   static Frame shift_z(double z);
 

@@ -33,6 +33,19 @@ struct SecondaryRays {
   double part = 0.0;
 };
 
+// How a surface's share Part is split (the decision alone, for one surface):
+struct PartSplit {
+  double part = 0.0;   // Part = max(0, 1 - Kd - Ks - Ka); 0 in the simple model
+  double kr = 0.0, kt = 0.0;
+  bool metal = false;  // the metal rule decided it: reflection only
+};
+// model simple: Kr and Kt are the material's own. Model refraction: nothing when Part is 0;
+// reflection only (Kr = Part) for a metal (n2 above kMetalIndex) or on total internal
+// reflection; else Kr = Part F and Kt = Part (1 - F). `fresnel` is F, meaningful only when the
+// model is refraction, Part > 0, the surface is no metal and there is no total reflection.
+PartSplit split_part(TransparencyModel model, const Material& m, double n2, bool total_internal_reflection,
+                     double fresnel);
+
 // Works in the incident ray's own frame, as the original does: the incident direction is
 // I = (0, 0, 1), so the reflected ray is reflect_in_frame(n) and the directions returned are
 // in that frame too. n: unit shading normal in the frame, facing the incident side (n.z < 0);

@@ -36,7 +36,7 @@ const char* accel_name(AccelKind k) {
 }
 
 std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, const RenderOptions& o) {
-  const TriangleTest test = o.stage == Stage::primary ? TriangleTest::world : TriangleTest::frame;
+  const TriangleTest test = Tracer::triangle_test_for(o.stage);
   return build_accelerator(resolve_accel(o), scene, test, o.sphere_tree_nearest_first);
 }
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "accel/triangle_tester.hpp"
-#include "optics/reflect.hpp"
+#include "plugins/plug_ins.hpp"
 #include "shading/lights.hpp"
 #include "shading/surface_normal.hpp"
 #include "shading/whitted.hpp"
@@ -57,19 +57,17 @@ Tracer::Tracer(const Scene& scene, const Accelerator& accel, const RenderOptions
       accel_(accel),
       options_(options),
       textures_(textures),
-      test_(options.stage == Stage::primary ? TriangleTest::world : TriangleTest::frame),
+      test_(triangle_test_for(options.stage)),
       pixel_angle_(scene.camera.screen_width / scene.camera.width / scene.camera.screen_distance) {}
 
-Tracer::SamplePoints Tracer::sample_points(int x, int y, bool antialias) {
-  SamplePoints s;
-  if (!antialias) {
-    s.points[0] = {x + 0.5, y + 0.5};
-    return s;
-  }
-  // SPEC 2: four rays through (i +- 0.25, j +- 0.25) of the pixel centre, averaged.
-  s.count = 0;
-  for (double dy : {-0.25, 0.25})
-    for (double dx : {-0.25, 0.25}) s.points[s.count++] = {x + 0.5 + dx, y + 0.5 + dy};
+TriangleTest Tracer::triangle_test_for(Stage stage) {
+  if (stage == Stage::primary) return TriangleTest::world;
+  return plugged::triangle_in_frame_plugged() ? TriangleTest::student : TriangleTest::frame;
+}
+
+SamplePoints Tracer::sample_points(int x, int y, bool antialias) {
+  SamplePoints s = plugged::image_points(x, y, antialias);
+  s.count = std::clamp(s.count, 1, 4);  // a student's function may return any count
   return s;
 }
 
@@ -88,9 +86,9 @@ Color Tracer::pixel(int x, int y, RayCounts& counts, RayObserver* observer) cons
 }
 
 Color Tracer::sample(double px, double py, RayCounts& counts, RayObserver* observer) const {
-  const Ray r = scene_.camera.ray_through(px, py);
+  const Ray r = plugged::primary_ray(scene_.camera, px, py);
   RayState s;
-  s.frame = Frame::from_ray(r.origin, r.direction);  // M(0): world -> the primary ray's frame
+  s.frame = plugged::from_ray(r.origin, r.direction);  // M(0): world -> the primary ray's frame
   s.pixel = {px, py};
   Context ctx{counts, observer};
   return trace(s, ctx);
@@ -103,7 +101,7 @@ Tracer::RayState Tracer::child(const RayState& parent, RayKind kind, const Vec3&
   c.kind = kind;
   c.generation = parent.generation + 1;
   // Lesson 2: L(i+1) is built in the current frame; M(i+1) = L(i+1) M(i). No inversion.
-  c.frame = Frame::from_ray(origin_in_frame, direction_in_frame) * parent.frame;
+  c.frame = plugged::child_frame(parent.frame, origin_in_frame, direction_in_frame);
   c.media = media;
   c.distance = parent.distance + t;
   c.pixel = parent.pixel;
@@ -126,7 +124,7 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   };
 
   // Step 1: at the depth limit, the "average brightness": the ambient light Ia.
-  if (ray.generation >= options_.depth) {
+  if (plugged::beyond_depth_limit(ray.generation, options_.depth)) {
     result.depth_limit = true;
     return finish(scene_.ambient);
   }
@@ -210,7 +208,7 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
 
   // From here on everything is computed in this ray's frame: the hit is at (0, 0, t) and the
   // incident direction is +Z.
-  result.attenuation = std::exp(-delta * t);
+  result.attenuation = plugged::attenuation(delta, t);
   const Vec3 hit_in_frame{0.0, 0.0, t};
   const Vec3 n_frame = ray.frame.apply_vector(normal);
   const Vec3 facing_frame = ray.frame.apply_vector(facing);
@@ -220,7 +218,7 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   SecondaryRays sec;
   if (options_.stage == Stage::reflection) {
     sec.kr = m.kr;  // lesson 3 knows only mirrors: the triangle's own Kr
-    sec.reflected = reflect_in_frame(n_frame);
+    sec.reflected = plugged::reflected_in_frame(n_frame);
   } else {
     sec = secondary_rays_in_frame(options_.transparency, m, n_frame, n1, n2);
   }
@@ -258,7 +256,7 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
                              const Vec3& facing, const Vec3& world_point, const Material& m,
                              const Color& c, int id, Context& ctx) const {
   Color sum = ambient_term(m, c, scene_.ambient);
-  const Vec3 mirror = reflect_in_frame(n);  // the mirror direction of the view ray (Phong)
+  const Vec3 mirror = plugged::reflected_in_frame(n);  // the mirror direction of the view ray (Phong)
   const bool feelers = at_least(options_.stage, Stage::shadows) && options_.shadows;
   for (size_t j = 0; j < scene_.lights.size(); ++j) {
     const Light& light = scene_.lights[j];
@@ -273,17 +271,18 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
     LightRecord rec;
     rec.light = static_cast<int>(j);
     rec.distance = distance;
-    rec.spot = spot_factor(light, world_point);
-    // Only a light in front of both the geometric and the shading surface can light it; only
-    // then is a feeler worth sending.
-    const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0 && glm::dot(n, l) > 0.0;
+    rec.spot = plugged::light_factor(light, world_point);
+    // A light behind the geometric surface (or outside its cone) cannot reach the point: no
+    // feeler. One that is behind the interpolated shading normal only does arrive; it is the
+    // Lambert term's clamp, N.L <= 0 gives nothing (light_terms, lesson 5), that leaves it out.
+    const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0;
     if (lit && feelers) {
-      rec.transmittance = shadow_transmittance(Frame::from_ray(lifted, feeler) * ray.frame,
+      rec.transmittance = shadow_transmittance(plugged::child_frame(ray.frame, lifted, feeler),
                                                glm::length(feeler), id, ray.generation,
                                                &rec.blockers, &rec.feeler, ctx);
     }
     rec.arriving = lit ? light.intensity * rec.spot * rec.transmittance : Color(0.0);
-    const LightTerms terms = light_terms(m, c, n, mirror, l, rec.arriving);
+    const LightTerms terms = plugged::light_terms(m, c, n, mirror, l, rec.arriving);
     sum += terms.diffuse + terms.specular;
     if (ctx.observer) {
       rec.direction = glm::normalize(light.position - world_point);

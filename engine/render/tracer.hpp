@@ -15,6 +15,7 @@
 #include "render/medium_stack.hpp"
 #include "render/options.hpp"
 #include "render/ray_observer.hpp"
+#include "render/sample_points.hpp"
 #include "scene/scene.hpp"
 #include "shading/texture.hpp"
 
@@ -32,16 +33,16 @@ class Tracer {
   Tracer(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
          const TextureSampler& textures);
 
+  // The triangle test of a stage: Moller-Trumbore at stage primary, the frame test after it
+  // (a student's, when one is plugged in).
+  static TriangleTest triangle_test_for(Stage stage);
+
   // The colour of pixel (x, y): one ray through its centre, or with --aa the mean of four
   // rays through (x + 0.5 +- 0.25, y + 0.5 +- 0.25).
   Color pixel(int x, int y, RayCounts& counts, RayObserver* observer = nullptr) const;
 
   // The image points pixel() samples, in the order it adds them, and how it combines their
   // colours: the recorder uses both, so a traced pixel equals the rendered one bit for bit.
-  struct SamplePoints {
-    std::array<Vec2, 4> points;
-    int count = 1;
-  };
   static SamplePoints sample_points(int x, int y, bool antialias);
   static Color combine(const Color* colors, int count);
 

@@ -9,6 +9,13 @@
 
 namespace raystep {
 
+// The blend itself, for the normals at the corners A, B and C: unit length, or 0 when the
+// weighted sum is 0 (opposite corner normals), where the caller uses the face normal.
+Vec3 interpolate_normal(const Vec3& na, const Vec3& nb, const Vec3& nc, double u, double v);
+// Texture coordinates are blended the same way, and not normalised.
+Vec2 interpolate_uv(const Vec2& ta, const Vec2& tb, const Vec2& tc, double u, double v);
+
+// The same for a triangle of the scene (through the plug-in points).
 Vec3 interpolated_normal(const Scene& scene, uint32_t triangle, double u, double v);
 Vec2 interpolated_uv(const Scene& scene, uint32_t triangle, double u, double v);
 

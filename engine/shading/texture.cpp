@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "plugins/plug_ins.hpp"
+
 namespace raystep {
 
 struct TextureSampler::System {
@@ -26,13 +28,17 @@ TextureSampler::~TextureSampler() {
   if (system_->ts) OIIO::TextureSystem::destroy(system_->ts);
 }
 
-std::pair<int, int> TextureSampler::nearest_texel(int texture, const Vec2& uv) const {
-  const Image& img = scene_.textures[texture].image;
+std::pair<int, int> nearest_texel_of(int width, int height, const Vec2& uv) {
   const double s = uv.x - std::floor(uv.x);
   const double t = 1.0 - (uv.y - std::floor(uv.y));  // image row 0 is the top: v = 1
-  const int x = std::min(img.width() - 1, static_cast<int>(s * img.width()));
-  const int y = std::min(img.height() - 1, static_cast<int>(t * img.height()));
+  const int x = std::min(width - 1, static_cast<int>(s * width));
+  const int y = std::min(height - 1, static_cast<int>(t * height));
   return {x, y};
+}
+
+std::pair<int, int> TextureSampler::nearest_texel(int texture, const Vec2& uv) const {
+  const Image& img = scene_.textures[texture].image;
+  return plugged::nearest_texel(img.width(), img.height(), uv);
 }
 
 Color TextureSampler::sample(int texture, const Vec2& uv, double footprint) const {

@@ -6,12 +6,19 @@
 //   mipmap:  OpenImageIO's TextureSystem with trilinear MIP-mapping: the texture is averaged
 //            over the pixel's footprint, the improvement the original wished for.
 #include <memory>
+#include <utility>
 
 #include "scene/scene.hpp"
 
 namespace raystep {
 
 enum class TextureFilter { nearest, mipmap };
+
+// The nearest filter's texel (column, row) for (u, v) in an image of width x height texels:
+// the fractional parts of u and v (the texture repeats), v turned upside down (row 0 is the
+// top, v = 1), scaled to texels and rounded down, so that the texel whose area holds the point,
+// the one whose centre is nearest, is chosen. u = 1 exactly would be column `width`: the last.
+std::pair<int, int> nearest_texel_of(int width, int height, const Vec2& uv);
 
 class TextureSampler {
  public:

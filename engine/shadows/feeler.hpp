@@ -10,21 +10,13 @@
 #include "accel/accelerator.hpp"
 #include "optics/transparency.hpp"
 #include "scene/scene.hpp"
+#include "shadows/crossings.hpp"
 
 namespace raystep {
 
-// The share of light one crossing of `triangle` lets through, for a feeler along `direction`:
-//   simple model:     the triangle's Kt;
-//   refraction model: Part (1 - F), F the Fresnel reflectance at this angle, taken as from
-//                     outside (index 1) into the object since the feeler does not bend;
-//                     0 for a metal (index above 10000).
+// surface_transmission of shadows/crossings.hpp for one triangle of the scene.
 double surface_transmission(const Scene& scene, TransparencyModel model, uint32_t triangle,
                             const Vec3& direction);
-
-struct FeelerResult {
-  double transmittance = 1.0;     // 1: the light arrives whole; 0: shadowed
-  std::vector<uint32_t> blockers; // one triangle per surface crossed, nearest first
-};
 
 // query: the feeler, from the lifted surface point to the light (t_max = the light's distance).
 // Each hit the accelerator reports is confirmed with the stage's own triangle test, so every
