@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(cli)
+add_subdirectory(student)
 if(RAYSTEP_BUILD_INSPECTOR)
   add_subdirectory(inspector)
 endif()

@@ -1,55 +1,6 @@
 // raystep: a ray tracer that teaches. `raystep --help` lists the commands; each has --help.
-#include <csignal>
-#include <iostream>
-#include <map>
-#include <unistd.h>
-
-#include "commands.hpp"
-#include "core/error.hpp"
-#include "core/temp_file.hpp"
-
-namespace raystep::cli {
-
-namespace {
-std::atomic<bool> g_interrupted{false};
-
-void on_sigint(int) {
-  // Async-signal-safe only: remove unfinished output files; a second Ctrl-C exits at once.
-  remove_all_uncommitted_temp_files();
-  if (g_interrupted.exchange(true)) ::_exit(kExitInterrupted);
-}
-}  // namespace
-
-bool interrupted() { return g_interrupted.load(); }
-const std::atomic<bool>* interrupt_flag() { return &g_interrupted; }
-
-}  // namespace raystep::cli
+#include "app.hpp"
 
 int main(int argc, char** argv) {
-  using namespace raystep::cli;
-  std::signal(SIGINT, on_sigint);
-  CLI::App app{"raystep: a ray tracer that teaches"};
-  app.require_subcommand(1);
-  std::map<std::string, std::function<int()>> runners;
-  std::vector<std::string> words(argv + 1, argv + argc);
-  std::string command_line = "raystep";
-  for (const auto& w : words) command_line += " " + w;
-  runners["render"] = add_render_command(app, words);
-  runners["trace"] = add_trace_command(app, command_line);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
-  }
-  try {
-    for (auto* sub : app.get_subcommands()) return runners.at(sub->get_name())();
-  } catch (const raystep::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return raystep::cli::run_app(argc, argv, "raystep", "raystep: a ray tracer that teaches");
 }

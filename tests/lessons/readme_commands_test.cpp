@@ -25,7 +25,9 @@ std::vector<std::string> commands_in(const fs::path& readme) {
       in_block = !in_block;
       continue;
     }
-    if (in_block && line.rfind("./build/bin/raystep ", 0) == 0) out.push_back(line);  // not raystep-bench
+    // raystep and raystep-student, not raystep-bench (a benchmark) or raystep-inspect (a window)
+    if (in_block && (line.rfind("./build/bin/raystep ", 0) == 0 || line.rfind("./build/bin/raystep-student ", 0) == 0))
+      out.push_back(line);
   }
   return out;
 }
@@ -40,8 +42,19 @@ TEST(lessons, readme_commands_run) {
     for (std::string cmd : commands_in(readme)) {
       ++commands;
       cmd.replace(0, std::string("./build/bin").size(), RAYSTEP_BIN_DIR);
+      // The plug-ins the lessons name (the engine's functions, the classic mistakes) are built
+      // with the suite; this build's folder stands in for build/.
+      for (size_t at; (at = cmd.find(" build/lessons/")) != std::string::npos;)
+        cmd.replace(at, std::string(" build/lessons").size(), std::string(" ") + RAYSTEP_PLUG_IN_DIR);
       const auto r = test::run_command("cd '" + root.string() + "' && mkdir -p out && " + cmd);
-      EXPECT_EQ(r.exit_code, 0) << readme << ": " << cmd << "\n" << r.output;
+      // A lesson may show a check failing on purpose (a classic mistake): that exits 1, as it should.
+      const bool shows_a_failing_check = cmd.find("raystep-student") != std::string::npos &&
+                                         cmd.find(" check ") != std::string::npos;
+      if (shows_a_failing_check) {
+        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << readme << ": " << cmd << "\n" << r.output;
+      } else {
+        EXPECT_EQ(r.exit_code, 0) << readme << ": " << cmd << "\n" << r.output;
+      }
     }
   }
   EXPECT_GE(lessons, 2);

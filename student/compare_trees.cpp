@@ -1,0 +1,131 @@
+#include "student/compare_trees.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace raystep::student {
+
+namespace {
+
+using Json = nlohmann::ordered_json;  // keeps the fields in the file's order
+
+Json read_tree(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "a ray-tree file", "a file that cannot be opened");
+  Json j = Json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("pixels") || !j["pixels"].is_array()) {
+    throw InputError(path, "/pixels", "a ray tree written by raystep trace", "something else");
+  }
+  return j;
+}
+
+std::string show_number(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+// A value as the message shows it: numbers to 6 significant digits, short arrays inline.
+std::string show(const Json& v) {
+  if (v.is_number()) return show_number(v.get<double>());
+  if (v.is_array() && v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); })) {
+    std::string s = "(";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + show_number(v[i].get<double>());
+    return s + ")";
+  }
+  const std::string d = v.dump();
+  return d.size() > 120 ? d.substr(0, 117) + "..." : d;
+}
+
+bool numbers_agree(double a, double b) {
+  if (a == b) return true;
+  return std::abs(a - b) <= 1e-7 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+// The first place under `path` where a and b differ: the path, and both values there.
+struct Difference {
+  std::string path;
+  Json a, b;
+};
+
+std::optional<Difference> first_difference(const Json& a, const Json& b, const std::string& path) {
+  if (a.is_number() && b.is_number()) {
+    if (numbers_agree(a.get<double>(), b.get<double>())) return std::nullopt;
+    return Difference{path, a, b};
+  }
+  if (a.type() != b.type()) return Difference{path, a, b};
+  if (a.is_array()) {
+    // A short list of numbers (a vector, a colour, a frame's row) is one value.
+    const bool vector = a.size() <= 4 && std::all_of(a.begin(), a.end(), [](const Json& e) { return e.is_number(); });
+    if (vector) {
+      if (a.size() != b.size()) return Difference{path, a, b};
+      for (size_t i = 0; i < a.size(); ++i)
+        if (!numbers_agree(a[i].get<double>(), b[i].get<double>())) return Difference{path, a, b};
+      return std::nullopt;
+    }
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+      if (auto d = first_difference(a[i], b[i], path + "[" + std::to_string(i) + "]")) return d;
+    if (a.size() != b.size()) {
+      return Difference{path + " (length)", Json(a.size()), Json(b.size())};
+    }
+    return std::nullopt;
+  }
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      const std::string sub = path.empty() ? it.key() : path + "." + it.key();
+      if (!b.contains(it.key())) return Difference{sub, it.value(), Json("(absent)")};
+      if (auto d = first_difference(it.value(), b[it.key()], sub)) return d;
+    }
+    for (auto it = b.begin(); it != b.end(); ++it) {
+      if (!a.contains(it.key())) return Difference{path.empty() ? it.key() : path + "." + it.key(), Json("(absent)"), it.value()};
+    }
+    return std::nullopt;
+  }
+  if (a != b) return Difference{path, a, b};
+  return std::nullopt;
+}
+
+std::string ray_name(const Json& ray) {
+  std::string s = "ray " + std::to_string(ray.value("id", -1));
+  if (ray.contains("kind")) s += " (" + ray["kind"].get<std::string>() + ")";
+  return s;
+}
+
+}  // namespace
+
+std::optional<TreeParting> first_parting(const std::string& yours_path, const std::string& engine_path) {
+  const Json yours = read_tree(yours_path), engine = read_tree(engine_path);
+  const Json& yp = yours["pixels"];
+  const Json& ep = engine["pixels"];
+  for (size_t p = 0; p < std::min(yp.size(), ep.size()); ++p) {
+    const Json& ys = yp[p].value("samples", Json::array());
+    const Json& es = ep[p].value("samples", Json::array());
+    for (size_t s = 0; s < std::min(ys.size(), es.size()); ++s) {
+      const Json& yr = ys[s].value("rays", Json::array());
+      const Json& er = es[s].value("rays", Json::array());
+      const std::string sample = es.size() > 1 ? "sample " + std::to_string(s) + ", " : "";
+      for (size_t r = 0; r < std::min(yr.size(), er.size()); ++r) {
+        if (auto d = first_difference(yr[r], er[r], "")) {
+          return TreeParting{sample + ray_name(er[r]) + ", " + d->path, show(d->a), show(d->b), int(r)};
+        }
+      }
+      if (yr.size() != er.size()) {
+        const bool missing = yr.size() < er.size();
+        const Json& extra = missing ? er[yr.size()] : yr[er.size()];
+        return TreeParting{sample + ray_name(extra) + (missing ? ": the engine traced it, you did not" : ": you traced it, the engine did not"),
+                           std::to_string(yr.size()) + " rays", std::to_string(er.size()) + " rays",
+                           int(std::min(yr.size(), er.size()))};
+      }
+    }
+    if (auto d = first_difference(yp[p].value("value", Json()), ep[p].value("value", Json()), "value")) {
+      return TreeParting{"the pixel's value", show(d->a), show(d->b), -1};
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace raystep::student
