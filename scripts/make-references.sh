@@ -30,3 +30,18 @@ for readme in lessons/*/README.md; do
   eval "${inspect% --screenshot *} --screenshot $folder/inspector.png" >/dev/null
   echo "$folder/inspector.png"
 done
+
+# The picture of each lesson's classic mistake (section 4): the README's own raystep-student
+# render command, with the picture written into the lesson's folder.
+for readme in lessons/*/README.md; do
+  folder=$(dirname "$readme")
+  mistake=$(grep -m1 '^\./build/bin/raystep-student .* render .*-o out/lesson-[0-9]*-mistake\.png' "$readme" || true)
+  [ -n "$mistake" ] || continue
+  eval "$(echo "$mistake" | sed "s| -o out/lesson-[0-9]*-mistake\.png| -o $folder/mistake.png|") -q" >/dev/null 2>&1 || true
+  echo "$folder/mistake.png"
+done
+
+# The lessons' figures, each drawn by its script.
+scripts/figures/aa_crop.sh >/dev/null && echo "lessons/01-primary-rays/aa-crop.png"
+gnuplot scripts/figures/triangle_frame.gp && echo "lessons/02-local-frames/triangle-frame.png"
+gnuplot scripts/figures/fresnel.gp && echo "lessons/04-refraction/fresnel.png"

@@ -1,13 +1,12 @@
-// Lesson 6's checks: the reference image, stage shadows without feelers = stage shading, the
-// pixel the README traces, and the exercise.
+// Lesson 6's checks: the reference image, stage shadows without feelers = stage shading, and
+// the pixel the README traces. (The student's exercise is checked by `raystep-student check 06`,
+// student/checks/lesson_06.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <set>
 
-#include "lessons/exercises.hpp"
 #include "render/renderer.hpp"
 #include "render/tracer.hpp"
 #include "scene/build.hpp"
@@ -21,9 +20,6 @@ namespace raystep {
 namespace {
 
 constexpr const char* kScene = "lessons/06-shadows/scene.json";
-
-using TransmittanceFn = std::function<std::optional<double>(const Scene&, TransparencyModel,
-                                                            const std::vector<uint32_t>&, const Vec3&)>;
 
 const Scene& lesson_scene() {
   static const Scene scene = build_scene(load_scene_description(test::source_path(kScene)));
@@ -40,102 +36,12 @@ RayTree trace_pixel(const Scene& scene, const RenderOptions& options, const Acce
   return recorder.take();
 }
 
-// One feeler the tracer really cast, and what it let through.
-struct Feeler {
-  TransparencyModel model;
-  int x, y, light;
-  Vec3 direction;
-  std::vector<uint32_t> blockers;
-  double transmittance;
-};
-
-// The feelers of the primary rays of every 4th pixel of the lesson's scene, in both models.
-const std::vector<Feeler>& feelers() {
-  static const std::vector<Feeler> all = [] {
-    std::vector<Feeler> out;
-    const Scene& scene = lesson_scene();
-    for (TransparencyModel model : {TransparencyModel::refraction, TransparencyModel::simple}) {
-      RenderOptions options;
-      options.stage = Stage::shadows;
-      options.transparency = model;
-      const auto accel = make_accelerator(scene, options);
-      for (int y = 0; y < scene.camera.height; y += 4) {
-        for (int x = 0; x < scene.camera.width; x += 4) {
-          const RayTree tree = trace_pixel(scene, options, *accel, x + 0.5, y + 0.5);
-          for (const auto& l : tree.root().lights) {
-            if (l.feeler < 0) continue;
-            out.push_back({model, x, y, l.light, tree.rays[l.feeler].start.ray.direction, l.blockers,
-                           l.transmittance.r});
-          }
-        }
-      }
-    }
-    return out;
-  }();
-  return all;
-}
-
 std::string blocker_names(const Scene& scene, const std::vector<uint32_t>& blockers) {
   std::set<std::string> names;
   for (uint32_t b : blockers) names.insert(scene.objects[scene.triangles[b].object].name);
   std::string s;
   for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
   return s.empty() ? "nothing" : s;
-}
-
-// The check: "" when `fn` gives what the engine's feelers let through, else the first miss.
-std::string first_wrong_feeler(const TransmittanceFn& fn) {
-  const Scene& scene = lesson_scene();
-  for (const Feeler& f : feelers()) {
-    const auto got = fn(scene, f.model, f.blockers, f.direction);
-    if (!got || !(std::abs(*got - f.transmittance) <= 1e-12)) {
-      char buffer[300];
-      std::snprintf(buffer, sizeof buffer,
-                    "pixel (%d, %d), light %d, %s model: the feeler crossed %zu triangle(s) of %s: "
-                    "expected %.4f, got ",
-                    f.x, f.y, f.light, f.model == TransparencyModel::simple ? "simple" : "refraction",
-                    f.blockers.size(), blocker_names(scene, f.blockers).c_str(), f.transmittance);
-      std::string message = buffer;
-      if (!got) return message + "nothing";
-      std::snprintf(buffer, sizeof buffer, "%.4f", *got);
-      return message + buffer;
-    }
-  }
-  return "";
-}
-
-TEST(lesson_06_exercise, matches_the_engine) {
-  if (!lessons::feeler_transmittance(lesson_scene(), TransparencyModel::refraction, {}, Vec3{0, 1, 0})) {
-    GTEST_SKIP() << "exercise not done yet: complete lessons/06-shadows/exercise.cpp";
-  }
-  EXPECT_EQ(first_wrong_feeler(lessons::feeler_transmittance), "");
-}
-
-TEST(lesson_06_exercise, checker_accepts_the_engine_and_rejects_black_glass_shadows) {
-  // The feelers must include every case: unblocked, opaque, and through glass.
-  int open = 0, dark = 0, glass = 0;
-  for (const Feeler& f : feelers()) {
-    if (f.blockers.empty()) ++open;
-    else if (f.transmittance == 0.0) ++dark;
-    else ++glass;
-  }
-  EXPECT_GT(open, 0);
-  EXPECT_GT(dark, 0);
-  EXPECT_GT(glass, 0);
-  EXPECT_EQ(first_wrong_feeler([](const Scene& scene, TransparencyModel model, const std::vector<uint32_t>& blockers,
-                                  const Vec3& direction) {
-              double t = 1.0;
-              for (uint32_t b : blockers) t *= surface_transmission(scene, model, b, direction);
-              return std::optional<double>(t);
-            }), "");
-  // The classic mistake: a shadow test that stops at the first blocker, whatever it is made of,
-  // so glass casts as black a shadow as the crate.
-  const std::string wrong = first_wrong_feeler([](const Scene&, TransparencyModel, const std::vector<uint32_t>& blockers,
-                                                  const Vec3&) {
-    return std::optional<double>(blockers.empty() ? 1.0 : 0.0);
-  });
-  EXPECT_NE(wrong.find("triangle(s) of glass ball: expected 0."), std::string::npos) << wrong;
-  EXPECT_NE(wrong.find("got 0.0000"), std::string::npos) << wrong;
 }
 
 TEST(lesson_06, reference_image) {
