@@ -11,7 +11,8 @@ find_package(VTK 9 REQUIRED COMPONENTS
 
 # The inspector without its main(): the test executable below links it too.
 add_library(raystep_inspect_lib STATIC
-  tree_reader.cpp scene_link.cpp drawing.cpp layers.cpp export_vtp.cpp view.cpp)
+  tree_reader.cpp tree_compare.cpp scene_link.cpp drawing.cpp layers.cpp compare_layer.cpp
+  export_vtp.cpp view.cpp)
 target_include_directories(raystep_inspect_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raystep_inspect_lib PUBLIC raystep::engine ${VTK_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS raystep_inspect_lib MODULES ${VTK_LIBRARIES})

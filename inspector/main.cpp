@@ -1,17 +1,20 @@
 // raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md). Reads the JSON that
 // `raystep trace` writes, loads the scene it names with the engine, and shows the rays, hit
 // points, normals, lights, camera and bounding spheres; clicking the rendered image traces
-// another pixel. Headless: --screenshot and --export-vtp.
+// another pixel. Headless: --screenshot and --export-vtp. With --compare, a second tree of the
+// same pixel (the student's) is drawn over the first in its own style.
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 
 #include "core/error.hpp"
 #include "display.hpp"
 #include "export_vtp.hpp"
 #include "scene_link.hpp"
+#include "tree_compare.hpp"
 #include "tree_reader.hpp"
 #include "view.hpp"
 
@@ -43,6 +46,8 @@ struct Args {
   std::vector<std::string> press;
   bool print_screen = false;
   bool print_panel = false;
+  std::string compare;
+  std::string compare_label = "yours";
 };
 
 std::pair<int, int> parse_pair(const std::string& option, const std::string& text, char separator,
@@ -115,6 +120,21 @@ int run(const Args& a) {
     pixel_index = static_cast<int>(tree.pixels.size()) - 1;
   }
   for (const auto& note : tracer.notes()) std::cerr << "note: " << note << "\n";
+
+  // The second tree: read and checked like the first, against the same scene, at the same pixel.
+  std::optional<Comparison> comparison;
+  if (!a.compare.empty()) {
+    TreeFile second = read_tree_file(a.compare);
+    std::vector<std::string> second_warnings;
+    load_scene_for(second, scene_path, &second_warnings);
+    for (const auto& message : second_warnings) std::cerr << "warning: " << message << "\n";
+    comparison =
+        match_comparison(tree, tree.pixels[pixel_index], std::move(second), a.compare_label);
+    std::cout << "compared with " << comparison->label << " (" << a.compare << "), pixel "
+              << comparison->x << "," << comparison->y << ":\n"
+              << describe_difference(comparison->difference, comparison->label) << "\n";
+    o.compare = &*comparison;
+  }
 
   if (!a.select.empty()) {
     const PixelTree& p = tree.pixels[pixel_index];
@@ -218,6 +238,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000));
   app.add_option("--kind", a.kind, "Show only rays of this kind")
       ->check(CLI::IsMember({"all", "primary", "reflected", "refracted", "shadow"}))
+      ->capture_default_str();
+  app.add_option("--compare", a.compare,
+                 "A second ray tree of the same pixel (yours), drawn over the first, dashed");
+  app.add_option("--compare-label", a.compare_label, "What the legend calls the second tree")
       ->capture_default_str();
   // For tests: programmatic clicks and the projected positions of what is drawn.
   app.add_option("--click-at", a.click_at,

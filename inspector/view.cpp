@@ -40,6 +40,7 @@
 #include <map>
 #include <set>
 
+#include "compare_layer.hpp"
 #include "core/error.hpp"
 #include "core/temp_file.hpp"
 #include "layers.hpp"
@@ -73,8 +74,10 @@ void set_color(vtkProperty* p, const Color& c) { p->SetColor(c.r, c.g, c.b); }
 // (cell_data) or points (else); otherwise the actor's own colour.
 vtkSmartPointer<vtkActor> actor_of(vtkPolyDataMapper* mapper, bool colored, bool cell_data) {
   if (colored) {
-    if (cell_data) mapper->SetScalarModeToUseCellData();
-    else mapper->SetScalarModeToUsePointData();
+    if (cell_data)
+      mapper->SetScalarModeToUseCellData();
+    else
+      mapper->SetScalarModeToUsePointData();
     mapper->SetColorModeToDirectScalars();
     mapper->ScalarVisibilityOn();
   } else {
@@ -204,6 +207,9 @@ struct InspectorWindow::Impl {
   ViewPreset view = ViewPreset::fit;
   bool help = false;
   int screenshots = 0;
+  bool show_compare = true;  // key 0
+
+  std::unique_ptr<CompareOverlay> overlay;  // --compare
 
   Drawing drawing, full_drawing;
   Lengths lengths;
@@ -283,6 +289,10 @@ struct InspectorWindow::Impl {
     panel->SetBackground(0.02, 0.02, 0.03);
 
     build_meshes();
+    if (opt.compare) {
+      overlay = std::make_unique<CompareOverlay>(
+          *opt.compare, std::filesystem::path(tree.path).filename().string());
+    }
     build_rays();
     build_camera();
     build_lights();
@@ -307,6 +317,8 @@ struct InspectorWindow::Impl {
   }
 
   void build_rays() {
+    // The compared tree's first differing ray, under everything: its halo.
+    if (overlay) overlay->add_under(main);
     // The selection's halo first: the coloured lines drawn after it at the same depth win.
     selection = actor_for(vtkNew<vtkPolyData>().Get(), false);
     set_color(selection->GetProperty(), palette::kSelection);
@@ -380,6 +392,8 @@ struct InspectorWindow::Impl {
     spheres_miss->GetProperty()->SetOpacity(0.35);
     set_color(spheres_untested->GetProperty(), palette::kSphereUntested);
     spheres_untested->GetProperty()->SetOpacity(0.18);
+    // The compared tree's dashes and rings over the rays: where the trees agree, both show.
+    if (overlay) overlay->add_over(main);
   }
 
   void build_camera() {
@@ -510,6 +524,12 @@ struct InspectorWindow::Impl {
         {disc_symbol(true), "hit point", palette::kHit},
         {arrow_symbol(), "shading normal", palette::kNormal},
     };
+    if (overlay) {
+      const auto more = overlay->legend_entries();
+      entries.insert(entries.begin(), more.size(), Entry{});
+      for (size_t i = 0; i < more.size(); ++i)
+        entries[i] = {more[i].symbol, more[i].label, more[i].color};
+    }
     if (!tree.spheres.empty()) {
       entries.push_back({disc_symbol(false), "sphere tested: hit", palette::kSphereHit});
       entries.push_back({disc_symbol(false), "sphere tested: missed", palette::kSphereMiss});
@@ -643,11 +663,31 @@ struct InspectorWindow::Impl {
     }
     set_input(selection, rays_polydata(sel, p));
     set_input(selected_hit, hits_polydata(sel, p));
+    if (overlay) {
+      overlay->update(scene, filter, lengths,
+                      std::clamp(0.025 * lengths.miss, 0.003 * scene_size, 0.02 * scene_size),
+                      comparing_this_pixel());
+    }
 
     rebuild_spheres();
     update_marker();
     update_texts();
     apply_visibility();
+  }
+
+  // The comparison is of one pixel: after a click traced another, it is not drawn.
+  bool comparing_this_pixel() const {
+    return opt.compare && pixel().x == opt.compare->x && pixel().y == opt.compare->y;
+  }
+
+  // What the view is fitted to: the rays of both trees.
+  Drawing fitted_drawing() const {
+    Drawing d = full_drawing;
+    if (overlay) {
+      const auto& more = overlay->drawing().segments;
+      d.segments.insert(d.segments.end(), more.begin(), more.end());
+    }
+    return d;
   }
 
   void rebuild_spheres() {
@@ -751,11 +791,12 @@ struct InspectorWindow::Impl {
   }
 
   std::string panel_string() const {
+    const std::string compared = overlay && show_compare ? overlay->summary() : "";
     if (selected) {
       const std::string d = describe_node(tree, pixel(), *selected);
-      if (!d.empty()) return d;
+      if (!d.empty()) return compared + d;
     }
-    return describe_pixel(tree, pixel(), filter);
+    return compared + describe_pixel(tree, pixel(), filter);
   }
 
   void apply_visibility() {
@@ -773,6 +814,8 @@ struct InspectorWindow::Impl {
     for (auto& p : camera_props) p->SetVisibility(shown[kCamera]);
     if (screen_image) screen_image->SetVisibility(shown[kCamera] && view != ViewPreset::camera);
     legend->SetVisibility(shown[kLegend]);
+    if (overlay)
+      overlay->set_visibility(show_compare && shown[kRays], show_compare && shown[kHits]);
     const bool image_on = shown[kImage] && image.width() > 0;
     panel->SetDraw(image_on);
     caption->SetVisibility(image_on);
@@ -851,7 +894,7 @@ struct InspectorWindow::Impl {
       Vec3 d = glm::normalize(fwd * std::cos(az) + right * std::sin(az));
       dir = glm::normalize(d * std::cos(el) - world_up * std::sin(el));
     }
-    const auto b = bounds_of(full_drawing, c, true);
+    const auto b = bounds_of(fitted_drawing(), c, true);
     const Vec3 centre(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
     const Vec3 from = centre - dir;
     cam->SetFocalPoint(centre.x, centre.y, centre.z);
@@ -870,7 +913,7 @@ struct InspectorWindow::Impl {
   // (ResetCamera fits a bounding sphere, which leaves long thin trees small).
   void fit_points(double fraction) {
     std::vector<Vec3> points{tree.camera.position};
-    for (const Segment& s : full_drawing.segments) {
+    for (const Segment& s : fitted_drawing().segments) {
       points.push_back(s.a);
       points.push_back(s.b);
     }
@@ -1011,6 +1054,7 @@ struct InspectorWindow::Impl {
                     p->second.y);
       out += line;
     }
+    if (overlay && show_compare) out += describe_compare_screen();
     if (shown[kImage] && image.width() > 0) {
       // Where the image's corners are drawn (the panel leaves a thin frame around it).
       const int* size = window->GetSize();
@@ -1033,6 +1077,30 @@ struct InspectorWindow::Impl {
     return out;
   }
 
+  // The compared tree: "compare segment SAMPLE ID KIND x0 y0 x1 y1" per segment drawn, and
+  // "compare first SAMPLE ID" for the highlighted ray.
+  std::string describe_compare_screen() {
+    std::string out;
+    char line[256];
+    const PixelTree& p = opt.compare->pixel();
+    if (shown[kRays]) {
+      for (const Segment& s : overlay->drawing().segments) {
+        auto q = project_segment(s.a, s.b);
+        if (!q) continue;
+        std::snprintf(line, sizeof line, "compare segment %d %d %s %.2f %.2f %.2f %.2f\n",
+                      s.node.sample, s.node.id,
+                      ray_kind_name(p.samples[s.node.sample].rays[s.node.id].start.kind),
+                      q->first.x, q->first.y, q->second.x, q->second.y);
+        out += line;
+      }
+    }
+    if (const auto f = overlay->highlighted()) {
+      std::snprintf(line, sizeof line, "compare first %d %d\n", f->sample, f->id);
+      out += line;
+    }
+    return out;
+  }
+
   // ---- keys --------------------------------------------------------------------------------
 
   static std::string help_string() {
@@ -1050,6 +1118,7 @@ struct InspectorWindow::Impl {
            "a         sample (with --aa): all, 0 to 3\n"
            "1 to 9    layers: 1 meshes  2 rays  3 hit points  4 normals  5 spheres\n"
            "                  6 lights  7 camera  8 legend  9 image\n"
+           "0         the compared tree (--compare): shown, hidden\n"
            "s         spheres: tested by the rays shown, all (one level), none\n"
            "[ and ]   sphere level down and up\n"
            "+ and -   mesh opacity\n"
@@ -1126,6 +1195,9 @@ struct InspectorWindow::Impl {
     } else if (k == "a") {
       const int n = static_cast<int>(pixel().samples.size());
       filter.sample = n <= 1 || filter.sample >= n - 1 ? -1 : filter.sample + 1;
+      rebuild();
+    } else if (k == "0") {
+      show_compare = !show_compare;
       rebuild();
     } else if (k.size() == 1 && k[0] >= '1' && k[0] <= '9') {
       const int layer = k[0] - '1';

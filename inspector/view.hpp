@@ -13,6 +13,7 @@
 namespace raystep::inspect {
 
 class PixelTracer;
+struct Comparison;
 
 enum class ViewPreset { camera, top, side, fit };
 enum class SphereMode { tested, all, none };
@@ -27,6 +28,9 @@ struct ViewOptions {
   Filter filter;
   std::optional<NodeRef> select;
   bool show_image = true;
+  // --compare: a second tree of the shown pixel, drawn over the first (compare_layer.hpp). It
+  // must outlive the window.
+  const Comparison* compare = nullptr;
 };
 
 class InspectorWindow {

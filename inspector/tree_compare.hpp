@@ -1,0 +1,50 @@
+#pragma once
+// Two ray trees of the same pixel, side by side: the engine's (the tree shown) and a second one,
+// usually the student's (`raystep-inspect ENGINE.json --compare YOURS.json`, docs/inspector.md).
+// This finds the second tree's pixel and the first ray where the two trees part, field by field,
+// in the order the tracer fills a ray in. Plain data: no VTK here (compare_layer.hpp draws it).
+#include <optional>
+#include <string>
+
+#include "tree_model.hpp"
+
+namespace raystep::inspect {
+
+// The first recorded field where ray `ray` of the second tree leaves the same ray of the first.
+struct RayDifference {
+  NodeRef ray;
+  std::string field;          // e.g. "direction", "secondary kr", "light 0 diffuse"
+  std::string first, second;  // the two values, to 6 significant digits
+};
+
+// What the trees have in common and where they part. `first` is set only when a ray index exists
+// in both trees and differs; `note` says what else differs (ray or sample counts), or "".
+struct TreeDifference {
+  std::optional<RayDifference> first;
+  std::string note;
+  bool same() const { return !first && note.empty(); }
+};
+
+TreeDifference compare_pixels(const PixelTree& first, const PixelTree& second);
+
+// For a person, indented lines: "first differing ray 2 (sample 0): direction", then the value of
+// each tree ("yours (...)", "the engine's (...)"), then the note.
+std::string describe_difference(const TreeDifference& d, const std::string& label);
+
+// The second tree, read and matched to the first: same scene (checked against the scene by the
+// caller), same image size, and the pixel the first tree shows.
+struct Comparison {
+  std::string label = "yours";  // --compare-label
+  TreeFile tree;
+  int pixel_index = 0;  // the pixel of `tree` at the first tree's shown pixel
+  int x = 0, y = 0;     // that pixel
+  TreeDifference difference;
+  const PixelTree& pixel() const { return tree.pixels[pixel_index]; }
+};
+
+// Matches `second` to the pixel `shown` of `first`. Throws InputError naming the second file and
+// the JSON pointer when its image size differs or it holds no pixel at shown's x,y.
+Comparison match_comparison(const TreeFile& first, const PixelTree& shown, TreeFile second,
+                            const std::string& label);
+
+}  // namespace raystep::inspect
