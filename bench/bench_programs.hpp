@@ -15,6 +15,7 @@ struct Options {
 int run_throughput(const Options& options);
 int run_render(const Options& options);
 int run_experiments(const Options& options);
+int run_plug_in_overhead(const Options& options);
 int run_tree(const std::string& scene_path);
 int run_probe(const std::string& accel, const std::string& kind, double seconds);
 

@@ -2,6 +2,7 @@
 //   raystep-bench throughput  [--out DIR] [--quick]
 //   raystep-bench render      [--out DIR] [--quick] [--raystep PATH] [--exporter PATH]
 //   raystep-bench experiments [--out DIR] [--quick] [--only 1|2|3]
+//   raystep-bench plug-ins    [--out DIR] [--quick]   what the student build's plug-in points cost raystep
 //   raystep-bench tree SCENE.json   the sphere tree of a scene, level by level (lesson 7)
 //   raystep-bench probe ACCELS primary|incoherent|away SECONDS   (for profilers)
 //   raystep-bench probe build TRIANGLES THREADS                  (BVH build timings)
@@ -59,10 +60,11 @@ int main(int argc, char** argv) {
     if (command == "throughput") return run_throughput(o);
     if (command == "render") return run_render(o);
     if (command == "experiments") return run_experiments(o);
+    if (command == "plug-ins") return run_plug_in_overhead(o);
   } catch (const std::exception& e) {
     std::cerr << "raystep-bench " << command << ": " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "unknown benchmark '" << command << "' (throughput, render, experiments)\n";
+  std::cerr << "unknown benchmark '" << command << "' (throughput, render, experiments, plug-ins)\n";
   return 2;
 }

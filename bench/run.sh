@@ -3,20 +3,37 @@
 #   bench/run.sh                 all three
 #   bench/run.sh throughput      nearest-hit queries per second, BVH build speed and memory
 #   bench/run.sh render          the showcase against POV-Ray, and 2 threads against 1
-#   bench/run.sh experiments     the three experiments of SPEC section 9, with plots
+#   bench/run.sh experiments     the three experiments of coursework §9, with plots
+#   bench/run.sh --refresh-lessons [experiments|all]
+#                                also copies the three plots into lessons/07-hierarchies/
 # Each writes CSV files under bench/results/, prints a short summary and records its figures
-# in bench/results/summary.json. About 5 minutes in all on a 2-core machine; not run by CI.
+# in bench/results/summary.json. It writes nothing outside bench/results/ (and the build
+# folder) unless --refresh-lessons is given: a benchmark run on a busy machine must not
+# silently replace the plots a lesson shows. About 5 minutes in all on a 2-core machine; not
+# run by CI.
 # RAYSTEP_BUILD names the build folder (default: build); RAYSTEP_BENCH_QUICK=1 makes a short
 # smoke run whose figures mean nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${RAYSTEP_BUILD:-build}
 results=bench/results
-what=${1:-all}
-case "$what" in
-  all | throughput | render | experiments) ;;
-  *) echo "usage: bench/run.sh [throughput|render|experiments]" >&2; exit 2 ;;
-esac
+refresh_lessons=0
+what=all
+for arg in "$@"; do
+  case "$arg" in
+    --refresh-lessons) refresh_lessons=1 ;;
+    all | throughput | render | experiments) what=$arg ;;
+    *) echo "usage: bench/run.sh [--refresh-lessons] [throughput|render|experiments]" >&2; exit 2 ;;
+  esac
+done
+if [ "$refresh_lessons" = 1 ] && [ "$what" != all ] && [ "$what" != experiments ]; then
+  echo "bench/run.sh: --refresh-lessons needs the experiments (bench/run.sh --refresh-lessons experiments)" >&2
+  exit 2
+fi
+if [ "$refresh_lessons" = 1 ] && [ "${RAYSTEP_BENCH_QUICK:-0}" = 1 ]; then
+  echo "bench/run.sh: a quick run's figures mean nothing; it does not refresh the lesson's plots" >&2
+  exit 2
+fi
 
 # Build what the benchmarks need (configuring build/ with the default preset if need be).
 if [ ! -f "$build/build.ninja" ]; then
@@ -44,11 +61,13 @@ if [ "$what" = all ] || [ "$what" = experiments ]; then
   if command -v gnuplot >/dev/null; then
     gnuplot -e "dir='$results'" bench/plots.gp
     echo "  plots: $results/experiment1.png, experiment2.png, experiment3.png"
-    # Lesson 7 shows the plots: copied there by this script, never drawn by hand. A quick run's
-    # figures mean nothing, so they are not copied.
-    if [ ${#quick[@]} -eq 0 ]; then
+    # Lesson 7 shows the plots: copied there by this script, never drawn by hand, and only
+    # when asked (--refresh-lessons), so that an ordinary run leaves the repository as it was.
+    if [ "$refresh_lessons" = 1 ]; then
       for k in 1 2 3; do cp "$results/experiment$k.png" "lessons/07-hierarchies/experiment$k.png"; done
-      echo "  copied to lessons/07-hierarchies/"
+      echo "  copied to lessons/07-hierarchies/ (--refresh-lessons)"
+    else
+      echo "  lessons/07-hierarchies/ left as it was (bench/run.sh --refresh-lessons experiments updates it)"
     fi
   else
     echo "  gnuplot is not installed: no plots (apt-get install gnuplot-nox)"
