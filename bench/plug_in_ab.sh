@@ -21,18 +21,25 @@ fi
 cmake --build "$build" --target raystep >/dev/null
 before="$tree/build/bin/raystep"
 after="$build/bin/raystep"
-scenes=("scenes/showcase.json shadows" "lessons/04-refraction/scene.json refraction"
-        "lessons/07-hierarchies/scene.json hierarchies")
+# The lessons' scenes at 960x720 (9 times their pixels), so that a render lasts long enough for
+# the summary's hundredths of a second; one scene per accelerator and triangle test.
+scenes=("scenes/showcase.json shadows" "lessons/01-primary-rays/scene.json primary --width 960 --height 720"
+        "lessons/02-local-frames/scene.json frames --width 960 --height 720"
+        "lessons/04-refraction/scene.json refraction --width 960 --height 720"
+        "lessons/07-hierarchies/scene.json hierarchies --width 960 --height 720")
 seconds() {  # the render's own time, from the summary line ("... in 0.123 s ...")
-  "$1" render "$2" --stage "$3" --threads 1 -o /tmp/raystep-ab.exr 2>&1 >/dev/null | sed -n 's/.* in \([0-9.]*\) s.*/\1/p' | head -1
+  local program=$1 scene=$2 stage=$3; shift 3
+  "$program" render "$scene" --stage "$stage" --threads 1 "$@" -o /tmp/raystep-ab.exr 2>&1 >/dev/null |
+    sed -n 's/.* in \([0-9.]*\) s.*/\1/p' | head -1
 }
 echo "scene,stage,before_s,after_s,after_over_before" > "$results/plug_in_ab.csv"
 echo "raystep before ($base) and after the plug-in points: best of $repeats renders, 1 thread, load $(cut -d' ' -f1 /proc/loadavg)"
 for entry in "${scenes[@]}"; do
-  read -r scene stage <<<"$entry"
+  read -r scene stage size <<<"$entry"
+  read -ra size <<<"${size:-}"
   best_before=999; best_after=999
   for _ in $(seq "$repeats"); do
-    b=$(seconds "$before" "$scene" "$stage"); a=$(seconds "$after" "$scene" "$stage")
+    b=$(seconds "$before" "$scene" "$stage" "${size[@]}"); a=$(seconds "$after" "$scene" "$stage" "${size[@]}")
     best_before=$(python3 -c "print(min($best_before, $b))"); best_after=$(python3 -c "print(min($best_after, $a))")
   done
   ratio=$(python3 -c "print(round($best_after / $best_before, 3))")

@@ -102,10 +102,33 @@ void SphereTree::build() {
   }
 }
 
+namespace {
+// The sphere test of step 3: the engine's, or a student's plugged in (lesson 7). The traversal
+// is compiled once for each, so that the engine's loop holds no call it never makes: a test
+// inside it, even one never taken, costs the sphere tree a quarter of its speed.
+struct EngineSphereTest {
+  bool operator()(const Vec3& c, double radius, double t_max) const { return sphere_hit_in_frame(c, radius, t_max); }
+};
+struct PluggedSphereTest {
+  bool (*test)(const Vec3&, double, double);
+  bool operator()(const Vec3& c, double radius, double t_max) const { return test(c, radius, t_max); }
+};
+}  // namespace
+
 template <class OnTriangle>
-void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
-                          TraversalObserver* observer, const double* best_t,
-                          OnTriangle&& on_triangle) const {
+void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
+                          const double* best_t, OnTriangle&& on_triangle) const {
+  const PlugIns* plugged_in = installed_plug_ins();
+  if (plugged_in && plugged_in->sphere_hit) {
+    walk(query, counts, observer, best_t, PluggedSphereTest{plugged_in->sphere_hit}, on_triangle);
+  } else {
+    walk(query, counts, observer, best_t, EngineSphereTest{}, on_triangle);
+  }
+}
+
+template <class SphereTest, class OnTriangle>
+void SphereTree::walk(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
+                      const double* best_t, const SphereTest& sphere_hit, OnTriangle& on_triangle) const {
   if (nodes_.empty()) return;
   const TriangleTester test(query, test_);
   const Frame& f = query.frame;
@@ -127,7 +150,7 @@ void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
     const Node& node = nodes_[index];
     // Step 3: the sphere test in the ray frame.
     const Vec3 c = entry.known ? entry.center : f.apply_point(node.center);
-    const bool hit = plugged::sphere_hit(c, node.radius, query.t_max);
+    const bool hit = sphere_hit(c, node.radius, query.t_max);
     ++counts.nodes;
     if (observer) observer->sphere_tested(index, hit);
     if (!hit) continue;

@@ -61,6 +61,9 @@ class SphereTree final : public Accelerator {
   template <class OnTriangle>
   void traverse(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
                 const double* best_t, OnTriangle&& on_triangle) const;
+  template <class SphereTest, class OnTriangle>
+  void walk(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer, const double* best_t,
+            const SphereTest& sphere_hit, OnTriangle& on_triangle) const;
 
   const Scene& scene_;
   TriangleTest test_;
