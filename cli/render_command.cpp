@@ -19,16 +19,23 @@ struct RenderArgs {
   std::string output;
   std::string save_scene;
   bool quiet = false;
-  std::vector<std::string> words;  // the command line, for the replay command
+  std::string program;             // raystep or raystep-student, for the replay command
+  std::vector<std::string> words;  // the command line after the program, for the replay command
 };
 
 // The command that replays one pixel, printed when a render meets an impossible value: the
 // same words, with `trace` for `render`, the pixel, and a ray-tree file for the image.
-std::string replay_command(const std::vector<std::string>& args, int x, int y) {
-  std::string cmd = "raystep trace";
+std::string replay_command(const std::string& program, const std::vector<std::string>& args, int x, int y) {
+  std::string cmd = program;
+  bool command_seen = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "render") continue;
+    if (a == "render" && !command_seen) {
+      // In place, so that options before the command (raystep-student's --plug-in) stay there.
+      cmd += " trace";
+      command_seen = true;
+      continue;
+    }
     if (a == "-q" || a == "--quiet") continue;
     if (a == "-o" || a == "--output" || a == "--save-scene") {
       ++i;  // and its value
@@ -85,7 +92,7 @@ int run_render(const RenderArgs& a) {
     const auto [x, y] = stats.bad_pixels.front();
     std::cerr << "error: " << stats.bad_pixels.size()
               << " pixel(s) came out NaN, infinite or negative; replay the first with:\n  "
-              << replay_command(a.words, x, y) << "\n";
+              << replay_command(a.program, a.words, x, y) << "\n";
     return 1;
   }
   std::cout << a.output << "\n";
@@ -94,8 +101,10 @@ int run_render(const RenderArgs& a) {
 
 }  // namespace
 
-std::function<int()> add_render_command(CLI::App& app, const std::vector<std::string>& words) {
+std::function<int()> add_render_command(CLI::App& app, const std::string& program,
+                                       const std::vector<std::string>& words) {
   auto args = std::make_shared<RenderArgs>();
+  args->program = program;
   args->words = words;
   CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image file");
   add_common_options(*cmd, args->common);

@@ -225,6 +225,25 @@ TEST(StudentBuild, stubs_are_reported_not_written_and_the_engine_stands_in) {
   EXPECT_EQ(test::count_different(read_image(dir + "/stubs.exr"), read_image(engine_picture(kLessons[0]))), 0);
 }
 
+// A mistake that makes impossible pixels (light taken away: negative values) gets the replay
+// command, and it replays with the same plug-ins.
+TEST(StudentBuild, impossible_pixels_print_a_replay_command_that_keeps_the_plug_ins) {
+  const std::string dir = test::output_dir("replay");
+  const auto r = test::run_command("cd " + shell_quote(dir) + " && " + student(mistake("n_dot_l_not_clamped")) +
+                                   " render " + scene_of(kLessons[4]) + " --stage shading -q -o mistake.exr");
+  ASSERT_EQ(r.exit_code, 1) << r.output;
+  const size_t at = r.output.find("replay the first with:\n  ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  std::string replay = r.output.substr(at + 25);
+  replay = replay.substr(0, replay.find('\n'));
+  ASSERT_EQ(replay.rfind("raystep-student --plug-in ", 0), 0u) << replay;
+  EXPECT_NE(replay.find(" trace "), std::string::npos) << replay;
+  replay.replace(0, std::string("raystep-student").size(), shell_quote(test::bin_path("raystep-student")));
+  const auto again = test::run_command("cd " + shell_quote(dir) + " && " + replay);
+  EXPECT_EQ(again.exit_code, 0) << replay << "\n" << again.output;
+  EXPECT_TRUE(fs::exists(dir + "/pixel.json"));
+}
+
 TEST(StudentBuild, a_plug_in_that_cannot_be_loaded_is_bad_input) {
   const std::string dir = test::output_dir("bad_plug_in");
   std::ofstream(dir + "/not-a-library.so") << "hello";
