@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "support/inspector.hpp"
 #include "support/paths.hpp"
 #include "support/run.hpp"
 
@@ -30,28 +31,10 @@ using test::output_dir;
 using test::run_command;
 using test::source_path;
 
+using test::display_prefix;
+using test::inspector_built;
 std::string sh_quote(const std::string& s) { return test::shell_quote(s); }
-std::string inspect() { return sh_quote(bin_path("raystep-inspect")); }
-bool inspector_built() { return fs::exists(bin_path("raystep-inspect")); }
-
-// "" when there is a display; "xvfb-run -a " when there is none but xvfb-run is installed.
-std::string display_prefix() {
-  const char* d = std::getenv("DISPLAY");
-  if (d && *d) return "";
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") == 0) return "xvfb-run -a ";
-  return "none";
-}
-
-#define REQUIRE_INSPECTOR()                                                      \
-  do {                                                                           \
-    if (!inspector_built())                                                      \
-      GTEST_SKIP() << "raystep-inspect not built (RAYSTEP_BUILD_INSPECTOR=OFF)"; \
-  } while (0)
-#define REQUIRE_DISPLAY()                                                           \
-  do {                                                                              \
-    REQUIRE_INSPECTOR();                                                            \
-    if (display_prefix() == "none") GTEST_SKIP() << "no X display and no xvfb-run"; \
-  } while (0)
+std::string inspect() { return test::inspect_program(); }
 
 // The colours of docs/inspector.md (inspector/drawing.cpp, palette::style), as 8-bit values / 255.
 const std::map<std::string, Color> kStyleColors = {

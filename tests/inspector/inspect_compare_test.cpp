@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "support/inspector.hpp"
 #include "support/paths.hpp"
 #include "support/run.hpp"
 
@@ -29,21 +30,8 @@ using test::source_path;
 // The comparison's orange (inspector/compare_layer.hpp, palette::kCompare).
 const Color kCompareColor{1.00, 0.50, 0.00};
 
-std::string inspect() { return shell_quote(bin_path("raystep-inspect")); }
-
-// "" with a display, "xvfb-run -a " without one, "none" when neither (as inspect_command_test).
-std::string display_prefix() {
-  const char* d = std::getenv("DISPLAY");
-  if (d && *d) return "";
-  if (std::system("command -v xvfb-run > /dev/null 2>&1") == 0) return "xvfb-run -a ";
-  return "none";
-}
-
-#define REQUIRE_INSPECTOR()                                                      \
-  do {                                                                           \
-    if (!fs::exists(bin_path("raystep-inspect")))                                \
-      GTEST_SKIP() << "raystep-inspect not built (RAYSTEP_BUILD_INSPECTOR=OFF)"; \
-  } while (0)
+using test::display_prefix;
+std::string inspect() { return test::inspect_program(); }
 
 struct Trees {
   std::string dir, engine, yours, other_scene;
