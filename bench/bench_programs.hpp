@@ -5,11 +5,11 @@
 namespace raystep::bench {
 
 struct Options {
-  std::string out;         // results folder (bench/results)
-  bool quick = false;      // fewer repeats and smaller sizes: a smoke test, not a measurement
-  std::string raystep;     // the raystep program (render benchmark)
-  std::string exporter;    // raystep-pov-export (render benchmark)
-  std::string only;        // experiments: run only this one (1, 2 or 3)
+  std::string out;       // results folder (bench/results)
+  bool quick = false;    // fewer repeats and smaller sizes: a smoke test, not a measurement
+  std::string raystep;   // the raystep program (render benchmark)
+  std::string exporter;  // raystep-pov-export (render benchmark)
+  std::string only;      // experiments: run only this one (1, 2 or 3)
 };
 
 int run_throughput(const Options& options);

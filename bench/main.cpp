@@ -2,8 +2,8 @@
 //   raystep-bench throughput  [--out DIR] [--quick]
 //   raystep-bench render      [--out DIR] [--quick] [--raystep PATH] [--exporter PATH]
 //   raystep-bench experiments [--out DIR] [--quick] [--only 1|2|3]
-//   raystep-bench plug-ins    [--out DIR] [--quick]   what the student build's plug-in points cost raystep
-//   raystep-bench tree SCENE.json   the sphere tree of a scene, level by level (lesson 7)
+//   raystep-bench plug-ins    [--out DIR] [--quick]   what the student build's plug-in points cost
+//   raystep raystep-bench tree SCENE.json   the sphere tree of a scene, level by level (lesson 7)
 //   raystep-bench probe ACCELS primary|incoherent|away SECONDS   (for profilers)
 //   raystep-bench probe build TRIANGLES THREADS                  (BVH build timings)
 #include <cstdlib>
@@ -18,7 +18,8 @@
 int main(int argc, char** argv) {
   using namespace raystep::bench;
   if (argc < 2) {
-    std::cerr << "usage: raystep-bench throughput|render|experiments [--out DIR] [--quick] [--raystep PATH]"
+    std::cerr << "usage: raystep-bench throughput|render|experiments [--out DIR] [--quick] "
+                 "[--raystep PATH]"
                  " [--exporter PATH] [--only N]\n       raystep-bench tree SCENE.json\n";
     return 2;
   }
@@ -31,7 +32,8 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (command == "probe" && argc >= 4) return run_probe(argv[2], argv[3], argc >= 5 ? std::atof(argv[4]) : 5.0);
+  if (command == "probe" && argc >= 4)
+    return run_probe(argv[2], argv[3], argc >= 5 ? std::atof(argv[4]) : 5.0);
   Options o;
   o.out = source_dir() + "/bench/results";
   const std::filesystem::path self = std::filesystem::absolute(argv[0]).parent_path();
@@ -45,11 +47,16 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (!std::strcmp(argv[i], "--out")) o.out = value("--out");
-    else if (!std::strcmp(argv[i], "--quick")) o.quick = true;
-    else if (!std::strcmp(argv[i], "--raystep")) o.raystep = value("--raystep");
-    else if (!std::strcmp(argv[i], "--exporter")) o.exporter = value("--exporter");
-    else if (!std::strcmp(argv[i], "--only")) o.only = value("--only");
+    if (!std::strcmp(argv[i], "--out"))
+      o.out = value("--out");
+    else if (!std::strcmp(argv[i], "--quick"))
+      o.quick = true;
+    else if (!std::strcmp(argv[i], "--raystep"))
+      o.raystep = value("--raystep");
+    else if (!std::strcmp(argv[i], "--exporter"))
+      o.exporter = value("--exporter");
+    else if (!std::strcmp(argv[i], "--only"))
+      o.only = value("--only");
     else {
       std::cerr << "unknown option " << argv[i] << "\n";
       return 2;
@@ -65,6 +72,7 @@ int main(int argc, char** argv) {
     std::cerr << "raystep-bench " << command << ": " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "unknown benchmark '" << command << "' (throughput, render, experiments, plug-ins)\n";
+  std::cerr << "unknown benchmark '" << command
+            << "' (throughput, render, experiments, plug-ins)\n";
   return 2;
 }

@@ -42,7 +42,8 @@ int run_plug_in_overhead(const Options& o) {
   };
   const int repeats = o.quick ? 1 : 5;
   const PlugIns engine = engine_plug_ins();
-  std::cout << "plug-in points: seconds per render on 1 thread, best of " << repeats << " (alternating)\n";
+  std::cout << "plug-in points: seconds per render on 1 thread, best of " << repeats
+            << " (alternating)\n";
   std::cout << "  scene       none      engine    engine/none  images\n";
   Json rows = Json::array();
   double worst = 0.0;
@@ -67,13 +68,21 @@ int run_plug_in_overhead(const Options& o) {
     const bool equal = images[0].data() == images[1].data();
     const double ratio = best[1] / best[0];
     worst = std::max(worst, ratio);
-    std::cout << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << fmt(best[0]) << "    "
-              << fmt(best[1]) << "    " << fmt(ratio) << "       " << (equal ? "equal" : "DIFFERENT") << "\n";
-    rows.push_back({{"scene", c.name}, {"none_s", best[0]}, {"engine_s", best[1]}, {"ratio", ratio}, {"equal", equal}});
+    std::cout << "  " << c.name << std::string(12 - std::string(c.name).size(), ' ') << fmt(best[0])
+              << "    " << fmt(best[1]) << "    " << fmt(ratio) << "       "
+              << (equal ? "equal" : "DIFFERENT") << "\n";
+    rows.push_back({{"scene", c.name},
+                    {"none_s", best[0]},
+                    {"engine_s", best[1]},
+                    {"ratio", ratio},
+                    {"equal", equal}});
     if (!equal) return 1;
   }
-  update_summary(o.out, "plug_in_overhead", {{"rows", rows}, {"worst_ratio", worst}, {"load", load_average()}});
-  std::cout << "  worst engine/none: " << fmt(worst) << " (every idea called through a pointer; bench/plug_in_ab.sh measures raystep itself)\n";
+  update_summary(o.out, "plug_in_overhead",
+                 {{"rows", rows}, {"worst_ratio", worst}, {"load", load_average()}});
+  std::cout
+      << "  worst engine/none: " << fmt(worst)
+      << " (every idea called through a pointer; bench/plug_in_ab.sh measures raystep itself)\n";
   return 0;
 }
 

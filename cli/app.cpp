@@ -1,8 +1,9 @@
 #include "app.hpp"
 
+#include <unistd.h>
+
 #include <csignal>
 #include <iostream>
-#include <unistd.h>
 
 #include "commands.hpp"
 #include "core/error.hpp"

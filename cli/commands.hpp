@@ -10,7 +10,7 @@ namespace raystep::cli {
 // Each command adds its subcommand and returns what runs it (returning the exit code).
 // program: the program's name, words: the command line after it (for the replay command).
 std::function<int()> add_render_command(CLI::App& app, const std::string& program,
-                                       const std::vector<std::string>& words);
+                                        const std::vector<std::string>& words);
 // command_line: the words raystep was called with, recorded in the ray tree for replay.
 std::function<int()> add_trace_command(CLI::App& app, const std::string& command_line);
 

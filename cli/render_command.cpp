@@ -25,7 +25,8 @@ struct RenderArgs {
 
 // The command that replays one pixel, printed when a render meets an impossible value: the
 // same words, with `trace` for `render`, the pixel, and a ray-tree file for the image.
-std::string replay_command(const std::string& program, const std::vector<std::string>& args, int x, int y) {
+std::string replay_command(const std::string& program, const std::vector<std::string>& args, int x,
+                           int y) {
   std::string cmd = program;
   bool command_seen = false;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -42,7 +43,10 @@ std::string replay_command(const std::string& program, const std::vector<std::st
       continue;
     }
     if (a.rfind("--output=", 0) == 0 || a.rfind("--save-scene=", 0) == 0) continue;
-    const bool plain = a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/+:") == std::string::npos;
+    const bool plain =
+        a.find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/+:") ==
+        std::string::npos;
     cmd += " " + (plain ? a : "'" + a + "'");
   }
   return cmd + " --pixel " + std::to_string(x) + "," + std::to_string(y) + " -o pixel.json";
@@ -51,7 +55,8 @@ std::string replay_command(const std::string& program, const std::vector<std::st
 int run_render(const RenderArgs& a) {
   const RenderOptions options = to_render_options(a.common);
   if (!can_write_image(a.output)) {
-    throw InputError("command line", "-o", "an image file name whose extension OpenImageIO can write",
+    throw InputError("command line", "-o",
+                     "an image file name whose extension OpenImageIO can write",
                      "\"" + a.output + "\"");
   }
   SceneDescription description = load_and_move(a.common);
@@ -102,13 +107,14 @@ int run_render(const RenderArgs& a) {
 }  // namespace
 
 std::function<int()> add_render_command(CLI::App& app, const std::string& program,
-                                       const std::vector<std::string>& words) {
+                                        const std::vector<std::string>& words) {
   auto args = std::make_shared<RenderArgs>();
   args->program = program;
   args->words = words;
   CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image file");
   add_common_options(*cmd, args->common);
-  cmd->add_option("-o,--output", args->output, "Image file; its extension picks the format (png, exr, tif, jpg, ...)")
+  cmd->add_option("-o,--output", args->output,
+                  "Image file; its extension picks the format (png, exr, tif, jpg, ...)")
       ->required();
   cmd->add_option("--save-scene", args->save_scene, "Also save the scene, moves applied, as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar or summary");

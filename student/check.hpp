@@ -45,7 +45,8 @@ SlotVerdict passed(const std::string& slot, int inputs);
 // input: what went in, in words a student can replay ("pixel (0, 0) of lesson 1's camera").
 // hint: the classic mistake the answer looks like, or "" when none is recognised.
 SlotVerdict failed(const std::string& slot, const std::string& input, const std::string& yours,
-                   const std::string& engine, const std::string& difference, const std::string& hint);
+                   const std::string& engine, const std::string& difference,
+                   const std::string& hint);
 
 // Numbers to 6 significant digits, as every message shows them.
 std::string show(double x);

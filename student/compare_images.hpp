@@ -9,8 +9,8 @@ namespace raystep::student {
 
 struct PictureDifference {
   bool same_size = true;
-  long differing = 0;      // pixels whose largest channel difference is above the tolerance
-  double largest = 0.0;    // the largest channel difference (NaN counts as infinite)
+  long differing = 0;    // pixels whose largest channel difference is above the tolerance
+  double largest = 0.0;  // the largest channel difference (NaN counts as infinite)
   int worst_x = -1, worst_y = -1;
 };
 

@@ -32,7 +32,8 @@ std::string show_number(double x) {
 // A value as the message shows it: numbers to 6 significant digits, short arrays inline.
 std::string show(const Json& v) {
   if (v.is_number()) return show_number(v.get<double>());
-  if (v.is_array() && v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); })) {
+  if (v.is_array() && v.size() <= 4 &&
+      std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); })) {
     std::string s = "(";
     for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + show_number(v[i].get<double>());
     return s + ")";
@@ -60,7 +61,8 @@ std::optional<Difference> first_difference(const Json& a, const Json& b, const s
   if (a.type() != b.type()) return Difference{path, a, b};
   if (a.is_array()) {
     // A short list of numbers (a vector, a colour, a frame's row) is one value.
-    const bool vector = a.size() <= 4 && std::all_of(a.begin(), a.end(), [](const Json& e) { return e.is_number(); });
+    const bool vector = a.size() <= 4 && std::all_of(a.begin(), a.end(),
+                                                     [](const Json& e) { return e.is_number(); });
     if (vector) {
       if (a.size() != b.size()) return Difference{path, a, b};
       for (size_t i = 0; i < a.size(); ++i)
@@ -81,7 +83,9 @@ std::optional<Difference> first_difference(const Json& a, const Json& b, const s
       if (auto d = first_difference(it.value(), b[it.key()], sub)) return d;
     }
     for (auto it = b.begin(); it != b.end(); ++it) {
-      if (!a.contains(it.key())) return Difference{path.empty() ? it.key() : path + "." + it.key(), Json("(absent)"), it.value()};
+      if (!a.contains(it.key()))
+        return Difference{path.empty() ? it.key() : path + "." + it.key(), Json("(absent)"),
+                          it.value()};
     }
     return std::nullopt;
   }
@@ -97,7 +101,8 @@ std::string ray_name(const Json& ray) {
 
 }  // namespace
 
-std::optional<TreeParting> first_parting(const std::string& yours_path, const std::string& engine_path) {
+std::optional<TreeParting> first_parting(const std::string& yours_path,
+                                         const std::string& engine_path) {
   const Json yours = read_tree(yours_path), engine = read_tree(engine_path);
   const Json& yp = yours["pixels"];
   const Json& ep = engine["pixels"];
@@ -110,18 +115,22 @@ std::optional<TreeParting> first_parting(const std::string& yours_path, const st
       const std::string sample = es.size() > 1 ? "sample " + std::to_string(s) + ", " : "";
       for (size_t r = 0; r < std::min(yr.size(), er.size()); ++r) {
         if (auto d = first_difference(yr[r], er[r], "")) {
-          return TreeParting{sample + ray_name(er[r]) + ", " + d->path, show(d->a), show(d->b), int(r)};
+          return TreeParting{sample + ray_name(er[r]) + ", " + d->path, show(d->a), show(d->b),
+                             int(r)};
         }
       }
       if (yr.size() != er.size()) {
         const bool missing = yr.size() < er.size();
         const Json& extra = missing ? er[yr.size()] : yr[er.size()];
-        return TreeParting{sample + ray_name(extra) + (missing ? ": the engine traced it, you did not" : ": you traced it, the engine did not"),
+        return TreeParting{sample + ray_name(extra) +
+                               (missing ? ": the engine traced it, you did not"
+                                        : ": you traced it, the engine did not"),
                            std::to_string(yr.size()) + " rays", std::to_string(er.size()) + " rays",
                            int(std::min(yr.size(), er.size()))};
       }
     }
-    if (auto d = first_difference(yp[p].value("value", Json()), ep[p].value("value", Json()), "value")) {
+    if (auto d =
+            first_difference(yp[p].value("value", Json()), ep[p].value("value", Json()), "value")) {
       return TreeParting{"the pixel's value", show(d->a), show(d->b), -1};
     }
   }

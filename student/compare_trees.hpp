@@ -11,13 +11,14 @@
 namespace raystep::student {
 
 struct TreeParting {
-  std::string where;        // "ray 3 (refracted), direction"
+  std::string where;  // "ray 3 (refracted), direction"
   std::string yours, engine;
-  int ray = -1;             // the ray's id, -1 when the pixels' values alone differ
+  int ray = -1;  // the ray's id, -1 when the pixels' values alone differ
 };
 
 // Nothing when the trees agree (numbers to a relative 1e-7). Throws InputError for a file that
 // is not a ray tree.
-std::optional<TreeParting> first_parting(const std::string& yours_path, const std::string& engine_path);
+std::optional<TreeParting> first_parting(const std::string& yours_path,
+                                         const std::string& engine_path);
 
 }  // namespace raystep::student

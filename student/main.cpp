@@ -2,8 +2,9 @@
 //
 //   raystep-student [--plug-in FILE[:VARIANT]]... render|trace ...   as raystep, with your code
 //   raystep-student [--plug-in ...] check NN                          lesson NN's checks
-//   raystep-student compare-images YOURS ENGINE ...                    your picture against the engine's
-//   raystep-student compare-trees YOURS.json ENGINE.json               the first ray where they part
+//   raystep-student compare-images YOURS ENGINE ...                    your picture against the
+//   engine's raystep-student compare-trees YOURS.json ENGINE.json               the first ray where
+//   they part
 //
 // scripts/lesson.sh NN runs all of them in turn; this program is what it calls.
 #include <iostream>
@@ -40,20 +41,24 @@ void say_what_was_loaded(const LoadReport& r) {
   };
   if (!r.yours.empty()) std::cerr << "raystep-student: your code: " << list(r.yours) << "\n";
   if (!r.not_written.empty())
-    std::cerr << "raystep-student: not written yet, the engine's own stands in: " << list(r.not_written) << "\n";
+    std::cerr << "raystep-student: not written yet, the engine's own stands in: "
+              << list(r.not_written) << "\n";
   for (const auto& f : r.failed_to_probe)
     std::cerr << "raystep-student: " << f << " (threw when called; the engine's own stands in)\n";
 }
 
 int run_check(const PlugIns& yours, int lesson) {
   const auto& all = all_lesson_checks();
-  const auto it = std::find_if(all.begin(), all.end(), [&](const LessonChecks& l) { return l.lesson == lesson; });
+  const auto it = std::find_if(all.begin(), all.end(),
+                               [&](const LessonChecks& l) { return l.lesson == lesson; });
   if (it == all.end()) {
-    throw InputError("command line", "check", "a lesson number from 1 to 7", std::to_string(lesson));
+    throw InputError("command line", "check", "a lesson number from 1 to 7",
+                     std::to_string(lesson));
   }
   char number[8];
   std::snprintf(number, sizeof number, "%02d", lesson);
-  std::cout << "lesson " << number << " (" << it->title << "): checking your functions against the engine's\n";
+  std::cout << "lesson " << number << " (" << it->title
+            << "): checking your functions against the engine's\n";
   int failed = 0, not_written_count = 0, passed_count = 0;
   for (const SlotVerdict& v : it->run(yours)) {
     switch (v.state) {
@@ -82,8 +87,8 @@ int run_check(const PlugIns& yours, int lesson) {
       }
     }
   }
-  std::cout << "lesson " << number << ": " << passed_count << " passed, " << failed << " failed, " << not_written_count
-            << " not written yet\n";
+  std::cout << "lesson " << number << ": " << passed_count << " passed, " << failed << " failed, "
+            << not_written_count << " not written yet\n";
   if (failed > 0) return 1;
   return not_written_count > 0 ? kExitNotWritten : 0;
 }
@@ -92,8 +97,8 @@ int run_compare_images(const Settings& s) {
   const Image yours = read_image(s.yours), engine = read_image(s.engine);
   const PictureDifference d = compare_pictures(yours, engine, s.tolerance);
   if (!d.same_size) {
-    std::cout << "pictures: different sizes: yours " << yours.width() << "x" << yours.height() << ", the engine's "
-              << engine.width() << "x" << engine.height() << "\n";
+    std::cout << "pictures: different sizes: yours " << yours.width() << "x" << yours.height()
+              << ", the engine's " << engine.width() << "x" << engine.height() << "\n";
     return 1;
   }
   if (!s.yours_png.empty()) write_image(s.yours_png, yours);
@@ -104,8 +109,8 @@ int run_compare_images(const Settings& s) {
   }
   if (!s.diff.empty()) write_image(s.diff, difference_picture(yours, engine, s.tolerance));
   std::cout << "pictures: " << d.differing << " of " << long(engine.width()) * engine.height()
-            << " pixels differ; the largest difference is " << d.largest << " at pixel " << d.worst_x << ","
-            << d.worst_y << "\n";
+            << " pixels differ; the largest difference is " << d.largest << " at pixel "
+            << d.worst_x << "," << d.worst_y << "\n";
   std::cout << "worst pixel: " << d.worst_x << "," << d.worst_y << "\n";
   return 1;
 }
@@ -116,8 +121,8 @@ int run_compare_trees(const Settings& s) {
     std::cout << "ray trees: equal\n";
     return 0;
   }
-  std::cout << "ray trees part at " << parting->where << ": yours " << parting->yours << ", the engine's "
-            << parting->engine << "\n";
+  std::cout << "ray trees part at " << parting->where << ": yours " << parting->yours
+            << ", the engine's " << parting->engine << "\n";
   return 1;
 }
 
@@ -134,24 +139,32 @@ int main(int argc, char** argv) {
   cli::AppExtension ext;
   ext.extend = [&](CLI::App& app, std::map<std::string, std::function<int()>>& runners) {
     app.add_option("--plug-in", settings->plug_ins,
-                   "A compiled lesson (FILE or FILE:VARIANT) whose functions replace the engine's; repeatable")
+                   "A compiled lesson (FILE or FILE:VARIANT) whose functions replace the engine's; "
+                   "repeatable")
         ->type_name("FILE");
     check = app.add_subcommand("check", "Check your functions of one lesson against the engine's");
     check->add_option("lesson", settings->lesson, "The lesson's number, 1 to 7")->required();
     runners["check"] = [settings] { return run_check(yours, settings->lesson); };
 
-    CLI::App* images = app.add_subcommand("compare-images", "Compare your picture with the engine's");
+    CLI::App* images =
+        app.add_subcommand("compare-images", "Compare your picture with the engine's");
     images->add_option("yours", settings->yours, "Your picture")->required();
     images->add_option("engine", settings->engine, "The engine's picture")->required();
-    images->add_option("--diff", settings->diff, "Write a difference picture here when they differ");
-    images->add_option("--yours-png", settings->yours_png, "Also save your picture here (e.g. as PNG)");
+    images->add_option("--diff", settings->diff,
+                       "Write a difference picture here when they differ");
+    images->add_option("--yours-png", settings->yours_png,
+                       "Also save your picture here (e.g. as PNG)");
     images->add_option("--engine-png", settings->engine_png, "Also save the engine's picture here");
-    images->add_option("--tolerance", settings->tolerance, "Largest channel difference that counts as equal");
+    images->add_option("--tolerance", settings->tolerance,
+                       "Largest channel difference that counts as equal");
     runners["compare-images"] = [settings] { return run_compare_images(*settings); };
 
-    CLI::App* trees = app.add_subcommand("compare-trees", "The first ray where your ray tree leaves the engine's");
-    trees->add_option("yours", settings->yours, "Your ray tree (raystep-student trace)")->required();
-    trees->add_option("engine", settings->engine, "The engine's ray tree (raystep trace)")->required();
+    CLI::App* trees = app.add_subcommand("compare-trees",
+                                         "The first ray where your ray tree leaves the engine's");
+    trees->add_option("yours", settings->yours, "Your ray tree (raystep-student trace)")
+        ->required();
+    trees->add_option("engine", settings->engine, "The engine's ray tree (raystep trace)")
+        ->required();
     runners["compare-trees"] = [settings] { return run_compare_trees(*settings); };
   };
   ext.before_run = [&] {
@@ -162,5 +175,6 @@ int main(int argc, char** argv) {
     // a trace runs all of them together.
     if (!check->parsed()) install_plug_ins(&yours);
   };
-  return cli::run_app(argc, argv, "raystep-student", "raystep-student: raystep with your code plugged in", ext);
+  return cli::run_app(argc, argv, "raystep-student",
+                      "raystep-student: raystep with your code plugged in", ext);
 }

@@ -32,11 +32,12 @@ const std::vector<SlotAccess>& slots() {
   static const Material material;
   static const Light light;
   static const Vec3 a{-1, -1, 2}, b{1, -1, 2}, c{0, 1, 2}, n{0, 0, -1}, i{0, 0, 1};
-#define RAYSTEP_SLOT(lesson, name, ...)                                 \
-  SlotAccess {                                                          \
+#define RAYSTEP_SLOT(lesson, name, ...)                                          \
+  SlotAccess {                                                                   \
     SlotInfo{#name, lesson}, [](const PlugIns& p) { return p.name != nullptr; }, \
-        [](PlugIns& p) { p.name = nullptr; }, [](const PlugIns& from, PlugIns& to) { to.name = from.name; }, \
-        [](const PlugIns& p) { (void)p.name(__VA_ARGS__); }                                       \
+        [](PlugIns& p) { p.name = nullptr; },                                    \
+        [](const PlugIns& from, PlugIns& to) { to.name = from.name; },           \
+        [](const PlugIns& p) { (void)p.name(__VA_ARGS__); }                      \
   }
   static const std::vector<SlotAccess> all = {
       RAYSTEP_SLOT(1, image_points, 0, 0, false),
@@ -51,7 +52,8 @@ const std::vector<SlotAccess>& slots() {
       RAYSTEP_SLOT(4, fresnel, 1.0, 1.5, 1.0, 1.0),
       RAYSTEP_SLOT(4, split_part, TransparencyModel::refraction, material, 1.5, false, 0.04),
       RAYSTEP_SLOT(4, attenuation, 0.5, 2.0),
-      RAYSTEP_SLOT(5, light_terms, material, Color(0.5), n, Vec3(0, 0, -1), Vec3(0, 0, -1), Color(1.0)),
+      RAYSTEP_SLOT(5, light_terms, material, Color(0.5), n, Vec3(0, 0, -1), Vec3(0, 0, -1),
+                   Color(1.0)),
       RAYSTEP_SLOT(5, light_factor, light, Vec3(0, -1, 0)),
       RAYSTEP_SLOT(5, interpolate_normal, n, n, n, 0.25, 0.25),
       RAYSTEP_SLOT(5, interpolate_uv, Vec2(0), Vec2(1, 0), Vec2(0, 1), 0.25, 0.25),
@@ -113,12 +115,14 @@ LoadReport load_plug_ins(const std::vector<std::string>& specs, PlugIns& into) {
     void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
-      throw InputError("command line", "--plug-in " + spec, "a plug-in built from a lesson's student.cpp",
+      throw InputError("command line", "--plug-in " + spec,
+                       "a plug-in built from a lesson's student.cpp",
                        why ? why : "a file dlopen cannot load");
     }
     auto entry = reinterpret_cast<EntryPoint>(dlsym(handle, "raystep_plug_in"));
     if (!entry) {
-      throw InputError(file, "raystep_plug_in", "a plug-in with a RAYSTEP_PLUG_IN block (student/lesson_api.hpp)",
+      throw InputError(file, "raystep_plug_in",
+                       "a plug-in with a RAYSTEP_PLUG_IN block (student/lesson_api.hpp)",
                        "no such entry point");
     }
     PlugIns loaded;
@@ -145,8 +149,10 @@ LoadReport load_plug_ins(const std::vector<std::string>& specs, PlugIns& into) {
       if (s.filled(loaded)) s.copy(loaded, into);
   }
   for (const auto& s : slots()) {
-    if (yours.count(s.info.name)) report.yours.push_back(s.info.name);
-    else if (stubs.count(s.info.name)) report.not_written.push_back(s.info.name);
+    if (yours.count(s.info.name))
+      report.yours.push_back(s.info.name);
+    else if (stubs.count(s.info.name))
+      report.not_written.push_back(s.info.name);
   }
   return report;
 }

@@ -10,9 +10,10 @@ namespace raystep::student {
 
 // What was loaded, slot by slot, for the one line raystep-student prints.
 struct LoadReport {
-  std::vector<std::string> yours;            // slots filled by a plug-in
-  std::vector<std::string> not_written;      // slots whose function calls not_written_yet()
-  std::vector<std::string> failed_to_probe;  // slots whose function threw something else: "slot: what"
+  std::vector<std::string> yours;        // slots filled by a plug-in
+  std::vector<std::string> not_written;  // slots whose function calls not_written_yet()
+  std::vector<std::string>
+      failed_to_probe;  // slots whose function threw something else: "slot: what"
 };
 
 // spec: "FILE" or "FILE:VARIANT". Later plug-ins fill slots over earlier ones. Throws

@@ -27,7 +27,8 @@ Vec3 reflected_in_frame(const Vec3& normal_in_frame) {
 // The frame of a secondary ray, from the world: `parent` is the frame of the ray that hit
 // (world -> parent's frame); the new ray starts at `origin_in_frame` and runs along
 // `direction_in_frame` (unit), both given in the parent's frame.
-Frame child_frame(const Frame& parent, const Vec3& origin_in_frame, const Vec3& direction_in_frame) {
+Frame child_frame(const Frame& parent, const Vec3& origin_in_frame,
+                  const Vec3& direction_in_frame) {
   (void)parent;
   (void)origin_in_frame;
   (void)direction_in_frame;

@@ -52,8 +52,8 @@ double fresnel(double n1, double n2, double cos1, double cos2) {
 //            passes light on, the surface is no metal and there is no total internal reflection.
 // Returns PartSplit{part, kr, kt, metal}: part is m.part() (clamped at 0) in the refraction
 // model and 0 in the simple one; metal says that the metal rule decided the split.
-PartSplit split_part(TransparencyModel model, const Material& m, double n2, bool total_internal_reflection,
-                     double fresnel) {
+PartSplit split_part(TransparencyModel model, const Material& m, double n2,
+                     bool total_internal_reflection, double fresnel) {
   (void)model;
   (void)m;
   (void)n2;

@@ -23,8 +23,8 @@ namespace raystep::student {
 //   face_normal: the triangle's unit face normal, in either orientation (the feeler may be
 //                entering the object or leaving it);
 //   direction:   the feeler's unit direction, from the lit point towards the light.
-double surface_transmission(TransparencyModel model, const Material& m, double index, const Vec3& face_normal,
-                            const Vec3& direction) {
+double surface_transmission(TransparencyModel model, const Material& m, double index,
+                            const Vec3& face_normal, const Vec3& direction) {
   (void)model;
   (void)m;
   (void)index;

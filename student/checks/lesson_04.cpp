@@ -25,9 +25,9 @@ struct Indices {
   double n1, n2;
 };
 const std::vector<Indices>& index_pairs() {
-  static const std::vector<Indices> pairs = {
-      {1.0, 1.5}, {1.5, 1.0}, {1.0, 1.33}, {1.33, 1.0}, {1.0, 2.42}, {2.42, 1.0},
-      {1.5, 1.33}, {1.33, 1.5}, {1.0, 1.0}, {1.5, 1.5}, {1.0, 20000.0}};
+  static const std::vector<Indices> pairs = {{1.0, 1.5},  {1.5, 1.0},  {1.0, 1.33},   {1.33, 1.0},
+                                             {1.0, 2.42}, {2.42, 1.0}, {1.5, 1.33},   {1.33, 1.5},
+                                             {1.0, 1.0},  {1.5, 1.5},  {1.0, 20000.0}};
   return pairs;
 }
 
@@ -67,14 +67,20 @@ std::vector<RefractInput> refract_inputs() {
   in.push_back({i, normal_at_angle(60 * kDegree, 1.1), 1.0, 1.5, "60 degrees, air into glass"});
   in.push_back({i, normal_at_angle(60 * kDegree, 1.1), 1.5, 1.0,
                 "60 degrees, glass into air, beyond the critical angle of 41.8 degrees"});
-  in.push_back({i, normal_at_angle(89.9 * kDegree, 2.0), 1.0, 1.5, "grazing (89.9 degrees), air into glass"});
-  in.push_back({i, normal_at_angle(critical - 1e-6, 0.7), 1.5, 1.0, "just below the critical angle, glass into air"});
-  in.push_back({i, normal_at_angle(critical + 1e-6, 0.7), 1.5, 1.0, "just beyond the critical angle, glass into air"});
-  in.push_back({i, normal_at_angle(40 * kDegree, 0.5), 1.0, 1.0, "index 1 to 1 (no boundary at all)"});
-  in.push_back({i, normal_at_angle(40 * kDegree, 0.5), 1.0, 20000.0, "into a metal of index 20000"});
+  in.push_back({i, normal_at_angle(89.9 * kDegree, 2.0), 1.0, 1.5,
+                "grazing (89.9 degrees), air into glass"});
+  in.push_back({i, normal_at_angle(critical - 1e-6, 0.7), 1.5, 1.0,
+                "just below the critical angle, glass into air"});
+  in.push_back({i, normal_at_angle(critical + 1e-6, 0.7), 1.5, 1.0,
+                "just beyond the critical angle, glass into air"});
+  in.push_back(
+      {i, normal_at_angle(40 * kDegree, 0.5), 1.0, 1.0, "index 1 to 1 (no boundary at all)"});
+  in.push_back(
+      {i, normal_at_angle(40 * kDegree, 0.5), 1.0, 20000.0, "into a metal of index 20000"});
   // Sweeps of the angle for each pair of indices, in the ray frame as the engine calls it.
   for (const Indices& p : index_pairs())
-    for (int k = 0; k < 90; ++k) in.push_back({i, normal_at_angle(k * kDegree, 0.37 * k), p.n1, p.n2, ""});
+    for (int k = 0; k < 90; ++k)
+      in.push_back({i, normal_at_angle(k * kDegree, 0.37 * k), p.n1, p.n2, ""});
   // Random incident directions and normals anywhere, the normal on the incident side.
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> index(1.0, 2.5);
@@ -89,21 +95,25 @@ std::vector<RefractInput> refract_inputs() {
 }
 
 std::string describe(const RefractInput& in) {
-  std::string s = "incident " + show(in.incident) + ", normal " + show(in.normal) + ", " + show_indices(in.n1, in.n2);
-  const double angle = std::acos(std::clamp(-glm::dot(in.normal, in.incident), -1.0, 1.0)) / kDegree;
+  std::string s = "incident " + show(in.incident) + ", normal " + show(in.normal) + ", " +
+                  show_indices(in.n1, in.n2);
+  const double angle =
+      std::acos(std::clamp(-glm::dot(in.normal, in.incident), -1.0, 1.0)) / kDegree;
   s += " (angle of incidence " + show(angle) + " degrees)";
   return in.what.empty() ? s : s + ": " + in.what;
 }
 
 std::string show_refraction(const std::optional<Refraction>& r) {
   if (!r) return "no refracted ray (std::nullopt)";
-  return "direction " + show(r->direction) + ", cos_incident " + show(r->cos_incident) + ", cos_transmitted " +
-         show(r->cos_transmitted);
+  return "direction " + show(r->direction) + ", cos_incident " + show(r->cos_incident) +
+         ", cos_transmitted " + show(r->cos_transmitted);
 }
 
-bool same_refraction(const std::optional<Refraction>& a, const std::optional<Refraction>& b, double tolerance = 1e-9) {
+bool same_refraction(const std::optional<Refraction>& a, const std::optional<Refraction>& b,
+                     double tolerance = 1e-9) {
   if (!a || !b) return !a && !b;
-  return student::close(a->direction, b->direction, tolerance) && student::close(a->cos_incident, b->cos_incident, tolerance) &&
+  return student::close(a->direction, b->direction, tolerance) &&
+         student::close(a->cos_incident, b->cos_incident, tolerance) &&
          student::close(a->cos_transmitted, b->cos_transmitted, tolerance);
 }
 
@@ -120,21 +130,26 @@ bool has_nan(const Refraction& r) {
 std::string refract_hint(const RefractInput& in, const std::optional<Refraction>& mine,
                          const std::optional<Refraction>& engine) {
   const auto swapped = refract(in.incident, in.normal, in.n2, in.n1);
-  if (same_refraction(mine, swapped, 1e-7) || (mine && swapped && same_direction(mine, swapped->direction))) {
+  if (same_refraction(mine, swapped, 1e-7) ||
+      (mine && swapped && same_direction(mine, swapped->direction))) {
     return "swapped indices: eta = n1 / n2, the index before the surface over the index beyond it "
-           "(n1 sin a1 = n2 sin a2); with n2 / n1 light bends the wrong way, and air into glass finds a "
+           "(n1 sin a1 = n2 sin a2); with n2 / n1 light bends the wrong way, and air into glass "
+           "finds a "
            "total internal reflection that does not exist";
   }
   if (mine && !engine) {
     if (has_nan(*mine)) {
-      return "no total-internal-reflection branch: beyond the critical angle eta^2 (1 - cos1^2) > 1, the square "
+      return "no total-internal-reflection branch: beyond the critical angle eta^2 (1 - cos1^2) > "
+             "1, the square "
              "root of 1 - sin2^2 is NaN, and there is no refracted ray: return std::nullopt";
     }
-    return "no total-internal-reflection branch: here eta^2 (1 - cos1^2) > 1, sin a2 would exceed 1, and no "
+    return "no total-internal-reflection branch: here eta^2 (1 - cos1^2) > 1, sin a2 would exceed "
+           "1, and no "
            "light gets through: return std::nullopt (the engine reflects everything instead)";
   }
   if (!mine && engine) {
-    return "a total internal reflection that does not exist: it happens only when eta^2 (1 - cos1^2) > 1, "
+    return "a total internal reflection that does not exist: it happens only when eta^2 (1 - "
+           "cos1^2) > 1, "
            "which needs n1 > n2 and an angle beyond asin(n2 / n1)";
   }
   if (!mine || !engine) return "";
@@ -143,10 +158,12 @@ std::string refract_hint(const RefractInput& in, const std::optional<Refraction>
   const Vec3 plus = eta * in.incident + (eta * cos1 + cos2) * in.normal;
   const Vec3 cos1_sign = eta * in.incident + (-eta * cos1 - cos2) * in.normal;
   const Vec3 wrong_normal = eta * in.incident + (eta * cos1 - cos2) * -in.normal;
-  if (same_direction(mine, plus) || same_direction(mine, cos1_sign) || same_direction(mine, wrong_normal) ||
-      same_direction(mine, glm::normalize(plus)) || same_direction(mine, glm::normalize(cos1_sign))) {
+  if (same_direction(mine, plus) || same_direction(mine, cos1_sign) ||
+      same_direction(mine, wrong_normal) || same_direction(mine, glm::normalize(plus)) ||
+      same_direction(mine, glm::normalize(cos1_sign))) {
     return "the sign of the normal term: with N on the incident side, cos1 = -N.I > 0, and "
-           "T = eta I + (eta cos1 - cos2) N; the transmitted ray goes on beyond the surface (T.N < 0)";
+           "T = eta I + (eta cos1 - cos2) N; the transmitted ray goes on beyond the surface (T.N < "
+           "0)";
   }
   const double len = glm::length(mine->direction);
   if (std::isfinite(len) && len > 0.0 && std::abs(len - 1.0) > 1e-9 &&
@@ -155,12 +172,15 @@ std::string refract_hint(const RefractInput& in, const std::optional<Refraction>
   }
   if (student::close(mine->direction, engine->direction, 1e-7)) {
     if (student::close(mine->cos_incident, -engine->cos_incident)) {
-      return "cos_incident has the wrong sign: the normal faces the incident side, so cos1 = -N.I is positive";
+      return "cos_incident has the wrong sign: the normal faces the incident side, so cos1 = -N.I "
+             "is positive";
     }
     if (!student::close(mine->cos_incident, engine->cos_incident)) {
-      return "the direction is right but cos_incident is not: it is the cosine of the angle between -I and N";
+      return "the direction is right but cos_incident is not: it is the cosine of the angle "
+             "between -I and N";
     }
-    return "the direction is right but cos_transmitted is not: it is cos a2 = sqrt(1 - sin2^2), in [0, 1]";
+    return "the direction is right but cos_transmitted is not: it is cos a2 = sqrt(1 - sin2^2), in "
+           "[0, 1]";
   }
   return "";
 }
@@ -177,16 +197,21 @@ SlotVerdict check_refract(const PlugIns& yours) {
     if (same_refraction(mine, engine)) continue;
     std::string diff;
     if (mine && engine) diff = "direction " + difference(mine->direction, engine->direction);
-    return failed(slot, describe(in), show_refraction(mine), show_refraction(engine), diff, refract_hint(in, mine, engine));
+    return failed(slot, describe(in), show_refraction(mine), show_refraction(engine), diff,
+                  refract_hint(in, mine, engine));
   }
   // Exactly at the critical angle sin a2 = 1: a refracted ray along the surface, or none. Both are
   // right (rounding decides); what must not come out is NaN.
   const Vec3 at_critical = normal_at_angle(std::asin(1.0 / 1.5), 0.0);
   const auto mine = yours.refract({0.0, 0.0, 1.0}, at_critical, 1.5, 1.0);
   if (mine && has_nan(*mine)) {
-    return failed(slot, describe(RefractInput{{0.0, 0.0, 1.0}, at_critical, 1.5, 1.0, "exactly the critical angle"}), show_refraction(mine),
+    return failed(slot,
+                  describe(RefractInput{
+                      {0.0, 0.0, 1.0}, at_critical, 1.5, 1.0, "exactly the critical angle"}),
+                  show_refraction(mine),
                   show_refraction(refract({0.0, 0.0, 1.0}, at_critical, 1.5, 1.0)), "",
-                  "at the critical angle 1 - sin2^2 is 0 or a rounding error below it: take no square root of a "
+                  "at the critical angle 1 - sin2^2 is 0 or a rounding error below it: take no "
+                  "square root of a "
                   "negative number (total internal reflection: std::nullopt)");
   }
   return passed(slot, count + 1);
@@ -223,7 +248,8 @@ std::vector<FresnelInput> fresnel_inputs() {
 }
 
 std::string describe(const FresnelInput& in) {
-  std::string s = show_indices(in.n1, in.n2) + ", cos1 = " + show(in.cos1) + ", cos2 = " + show(in.cos2) +
+  std::string s = show_indices(in.n1, in.n2) + ", cos1 = " + show(in.cos1) +
+                  ", cos2 = " + show(in.cos2) +
                   " (a1 = " + show(std::acos(std::min(1.0, in.cos1)) / kDegree) + " degrees)";
   return in.what.empty() ? s : s + ": " + in.what;
 }
@@ -232,10 +258,12 @@ std::string fresnel_hint(const FresnelInput& in, double mine, double engine) {
   const double rs = (in.n1 * in.cos1 - in.n2 * in.cos2) / (in.n1 * in.cos1 + in.n2 * in.cos2);
   const double rp = (in.n1 * in.cos2 - in.n2 * in.cos1) / (in.n1 * in.cos2 + in.n2 * in.cos1);
   if (std::isnan(mine)) {
-    return in.cos1 == 1.0 ? "the angle form of F is 0/0 at normal incidence (a1 = a2 = 0): use the cosine form "
-                            "of the two terms, rs and rp, which is defined everywhere"
-                          : "F is NaN: a 0/0 somewhere (the angle form fails at normal incidence and with "
-                            "n1 = n2); the cosine form is defined everywhere";
+    return in.cos1 == 1.0
+               ? "the angle form of F is 0/0 at normal incidence (a1 = a2 = 0): use the cosine "
+                 "form "
+                 "of the two terms, rs and rp, which is defined everywhere"
+               : "F is NaN: a 0/0 somewhere (the angle form fails at normal incidence and with "
+                 "n1 = n2); the cosine form is defined everywhere";
   }
   if (close(mine, 2.0 * engine)) {
     return "the s and p terms not averaged: unpolarised light is half s- and half p-polarised, so "
@@ -245,7 +273,8 @@ std::string fresnel_hint(const FresnelInput& in, double mine, double engine) {
     return "one polarisation only: F averages the s term rs^2 and the p term rp^2";
   }
   if (close(mine, 0.5 * (rs + rp)) || close(mine, 0.5 * (std::abs(rs) + std::abs(rp)))) {
-    return "the amplitudes not squared: the reflected share of the energy is the square of rs and rp";
+    return "the amplitudes not squared: the reflected share of the energy is the square of rs and "
+           "rp";
   }
   if (close(mine, fresnel_unpolarised(in.n2, in.n1, in.cos1, in.cos2))) {
     return "which index goes with which cosine: rs = (n1 cos1 - n2 cos2) / (n1 cos1 + n2 cos2), "
@@ -263,8 +292,8 @@ SlotVerdict check_fresnel(const PlugIns& yours) {
     const double mine = yours.fresnel(in.n1, in.n2, in.cos1, in.cos2);
     const double engine = fresnel_unpolarised(in.n1, in.n2, in.cos1, in.cos2);
     if (close(mine, engine)) continue;
-    return failed(slot, describe(in), "F = " + show(mine), "F = " + show(engine), difference(mine, engine),
-                  fresnel_hint(in, mine, engine));
+    return failed(slot, describe(in), "F = " + show(mine), "F = " + show(engine),
+                  difference(mine, engine), fresnel_hint(in, mine, engine));
   }
   return passed(slot, static_cast<int>(inputs.size()));
 }
@@ -294,7 +323,8 @@ Material material(double ka, double kd, double ks, double kr, double kt) {
 std::vector<SplitInput> split_inputs() {
   std::vector<SplitInput> in;
   const auto add = [&](TransparencyModel model, const Material& m, double n2, bool tir, double f) {
-    const bool meaningful = model == TransparencyModel::refraction && m.part() > 0.0 && n2 <= kMetalIndex;
+    const bool meaningful =
+        model == TransparencyModel::refraction && m.part() > 0.0 && n2 <= kMetalIndex;
     in.push_back({model, m, n2, meaningful && tir, meaningful && !tir ? f : 0.0});
   };
   const Material glass = material(0.0, 0.05, 0.05, 0.1, 0.85);
@@ -322,18 +352,20 @@ std::vector<SplitInput> split_inputs() {
 }
 
 std::string show_split(const PartSplit& s) {
-  return "part " + show(s.part) + ", kr " + show(s.kr) + ", kt " + show(s.kt) + ", metal " + show(s.metal);
+  return "part " + show(s.part) + ", kr " + show(s.kr) + ", kt " + show(s.kt) + ", metal " +
+         show(s.metal);
 }
 bool same_split(const PartSplit& a, const PartSplit& b) {
-  return student::close(a.part, b.part) && student::close(a.kr, b.kr) && student::close(a.kt, b.kt) &&
-         a.metal == b.metal;
+  return student::close(a.part, b.part) && student::close(a.kr, b.kr) &&
+         student::close(a.kt, b.kt) && a.metal == b.metal;
 }
 
 std::string describe(const SplitInput& in) {
-  return std::string(in.model == TransparencyModel::simple ? "model simple" : "model refraction") + ", material ka " +
-         show(in.m.ka) + " kd " + show(in.m.kd) + " ks " + show(in.m.ks) + " kr " + show(in.m.kr) + " kt " +
-         show(in.m.kt) + " (Part " + show(in.m.part()) + "), n2 = " + show(in.n2) +
-         ", total_internal_reflection " + show(in.tir) + ", fresnel " + show(in.fresnel);
+  return std::string(in.model == TransparencyModel::simple ? "model simple" : "model refraction") +
+         ", material ka " + show(in.m.ka) + " kd " + show(in.m.kd) + " ks " + show(in.m.ks) +
+         " kr " + show(in.m.kr) + " kt " + show(in.m.kt) + " (Part " + show(in.m.part()) +
+         "), n2 = " + show(in.n2) + ", total_internal_reflection " + show(in.tir) + ", fresnel " +
+         show(in.fresnel);
 }
 
 std::string split_hint(const SplitInput& in, const PartSplit& mine, const PartSplit& engine) {
@@ -341,30 +373,36 @@ std::string split_hint(const SplitInput& in, const PartSplit& mine, const PartSp
     if (student::close(mine.kr, in.m.kr) && student::close(mine.kt, in.m.kt)) {
       return "the simple model has no Part: part is 0 there, and no metal rule";
     }
-    return "the simple model takes the material's own coefficients: kr = m.kr, kt = m.kt (no Part, no Fresnel)";
+    return "the simple model takes the material's own coefficients: kr = m.kr, kt = m.kt (no Part, "
+           "no Fresnel)";
   }
   if (engine.metal && !mine.metal) {
     if (student::close(mine.kr, engine.kr) && student::close(mine.kt, 0.0)) {
       return "the metal rule decided this split (n2 above kMetalIndex): say so, metal = true";
     }
-    return "the metal rule missing: beyond a surface of index above 10000 (kMetalIndex) no light passes: "
+    return "the metal rule missing: beyond a surface of index above 10000 (kMetalIndex) no light "
+           "passes: "
            "reflection only, Kr = Part, Kt = 0, metal = true";
   }
-  if (student::close(mine.kr, engine.kt) && student::close(mine.kt, engine.kr) && !student::close(mine.kr, mine.kt)) {
+  if (student::close(mine.kr, engine.kt) && student::close(mine.kt, engine.kr) &&
+      !student::close(mine.kr, mine.kt)) {
     return "kr and kt swapped: F is the reflected share, so Kr = Part F and Kt = Part (1 - F)";
   }
   if (mine.metal && !engine.metal) {
-    return in.n2 == kMetalIndex ? "the metal rule is for an index ABOVE 10000: n2 > kMetalIndex, not >="
-                                : "metal only when n2 is above kMetalIndex";
+    return in.n2 == kMetalIndex
+               ? "the metal rule is for an index ABOVE 10000: n2 > kMetalIndex, not >="
+               : "metal only when n2 is above kMetalIndex";
   }
   if (!student::close(mine.part, engine.part)) {
     return engine.part == 0.0 && in.m.part() == 0.0 && mine.part < 0.0
-               ? "Part = 1 - Kd - Ks - Ka is clamped at 0: a material that spends more than everything on its "
+               ? "Part = 1 - Kd - Ks - Ka is clamped at 0: a material that spends more than "
+                 "everything on its "
                  "local terms passes nothing on"
                : "part is m.part(), clamped at 0, in the refraction model";
   }
   if (in.tir && mine.kt != 0.0) {
-    return "total internal reflection ignored: when no light gets through, the whole Part is reflected, Kr = Part, "
+    return "total internal reflection ignored: when no light gets through, the whole Part is "
+           "reflected, Kr = Part, "
            "Kt = 0";
   }
   if (engine.part == 0.0 && (mine.kr != 0.0 || mine.kt != 0.0)) {
@@ -392,10 +430,12 @@ SlotVerdict check_split_part(const PlugIns& yours) {
 
 std::string attenuation_hint(double delta, double d, double mine) {
   if (close(mine, std::exp(delta * d))) {
-    return "exp(+delta d): absorption takes light away, so the share left is exp(-delta d), below 1";
+    return "exp(+delta d): absorption takes light away, so the share left is exp(-delta d), below "
+           "1";
   }
   if (close(mine, std::max(0.0, 1.0 - delta * d)) || close(mine, 1.0 - delta * d)) {
-    return "1 - delta d is only the start of exp(-delta d) for a short path; the Beer-Lambert law is exponential";
+    return "1 - delta d is only the start of exp(-delta d) for a short path; the Beer-Lambert law "
+           "is exponential";
   }
   if (close(mine, std::exp(-delta / d)) || close(mine, std::exp(-d / delta))) {
     return "the exponent is the product -delta d: every unit of path takes the same share";
@@ -406,7 +446,8 @@ std::string attenuation_hint(double delta, double d, double mine) {
 SlotVerdict check_attenuation(const PlugIns& yours) {
   const char* slot = "attenuation";
   if (!yours.attenuation) return not_written(slot);
-  std::vector<std::pair<double, double>> inputs = {{0.3, 0.1}, {0.3, 1.0}, {0.0, 2.0}, {1.0, 0.0}, {2.5, 3.7}};
+  std::vector<std::pair<double, double>> inputs = {
+      {0.3, 0.1}, {0.3, 1.0}, {0.0, 2.0}, {1.0, 0.0}, {2.5, 3.7}};
   std::mt19937 rng(40);
   std::uniform_real_distribution<double> delta(0.0, 3.0), distance(0.0, 10.0);
   for (int k = 0; k < 1000; ++k) inputs.emplace_back(delta(rng), distance(rng));
@@ -423,7 +464,8 @@ SlotVerdict check_attenuation(const PlugIns& yours) {
 }  // namespace
 
 std::vector<SlotVerdict> check_lesson_04(const PlugIns& yours) {
-  return {check_refract(yours), check_fresnel(yours), check_split_part(yours), check_attenuation(yours)};
+  return {check_refract(yours), check_fresnel(yours), check_split_part(yours),
+          check_attenuation(yours)};
 }
 
 }  // namespace raystep::student

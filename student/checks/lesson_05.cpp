@@ -68,18 +68,19 @@ std::vector<TermsInput> terms_inputs() {
 }
 
 std::string show_terms(const LightTerms& t) {
-  return "n_dot_l " + show(t.n_dot_l) + ", cos_alpha " + show(t.cos_alpha) + ", diffuse " + show(t.diffuse) +
-         ", specular " + show(t.specular);
+  return "n_dot_l " + show(t.n_dot_l) + ", cos_alpha " + show(t.cos_alpha) + ", diffuse " +
+         show(t.diffuse) + ", specular " + show(t.specular);
 }
 bool same_terms(const LightTerms& a, const LightTerms& b) {
-  return close(a.n_dot_l, b.n_dot_l) && close(a.cos_alpha, b.cos_alpha) && close(a.diffuse, b.diffuse) &&
-         close(a.specular, b.specular);
+  return close(a.n_dot_l, b.n_dot_l) && close(a.cos_alpha, b.cos_alpha) &&
+         close(a.diffuse, b.diffuse) && close(a.specular, b.specular);
 }
 
 std::string describe(const TermsInput& t) {
-  std::string s = "kd " + show(t.m.kd) + ", ks " + show(t.m.ks) + ", phong " + show(t.m.phong) + ", C " + show(t.c) +
-                  ", arriving " + show(t.arriving) + ", n " + show(t.n) + ", mirror " + show(t.mirror) +
-                  ", to_light " + show(t.to_light) + " (N.L = " + show(glm::dot(t.n, t.to_light)) + ")";
+  std::string s = "kd " + show(t.m.kd) + ", ks " + show(t.m.ks) + ", phong " + show(t.m.phong) +
+                  ", C " + show(t.c) + ", arriving " + show(t.arriving) + ", n " + show(t.n) +
+                  ", mirror " + show(t.mirror) + ", to_light " + show(t.to_light) +
+                  " (N.L = " + show(glm::dot(t.n, t.to_light)) + ")";
   return t.what.empty() ? s : s + ": " + t.what;
 }
 
@@ -96,7 +97,8 @@ Color blinn_specular(const TermsInput& t) {
 std::string terms_hint(const TermsInput& t, const LightTerms& mine, const LightTerms& engine) {
   const double n_dot_l = glm::dot(t.n, t.to_light);
   if (n_dot_l <= 0.0 && (mine.diffuse != Color(0.0) || mine.specular != Color(0.0))) {
-    return "N.L not clamped: a light behind the surface (N.L <= 0) adds nothing, neither diffuse nor "
+    return "N.L not clamped: a light behind the surface (N.L <= 0) adds nothing, neither diffuse "
+           "nor "
            "specular; unclamped, it takes light away";
   }
   if (n_dot_l <= 0.0 && mine.cos_alpha != 0.0) {
@@ -104,9 +106,11 @@ std::string terms_hint(const TermsInput& t, const LightTerms& mine, const LightT
   }
   if (!close(mine.n_dot_l, engine.n_dot_l)) {
     return close(mine.n_dot_l, std::max(0.0, n_dot_l))
-               ? "n_dot_l is reported as it is (the ray tree shows it, negative for a light behind): clamp the "
+               ? "n_dot_l is reported as it is (the ray tree shows it, negative for a light "
+                 "behind): clamp the "
                  "terms, not the number"
-               : "n_dot_l is the dot product of the unit normal and the unit direction to the light";
+               : "n_dot_l is the dot product of the unit normal and the unit direction to the "
+                 "light";
   }
   if (!close(mine.diffuse, engine.diffuse)) {
     if (close(mine.diffuse, t.m.kd * t.arriving * n_dot_l)) {
@@ -116,19 +120,25 @@ std::string terms_hint(const TermsInput& t, const LightTerms& mine, const LightT
   }
   if (engine.specular != Color(0.0) && close(mine.specular, engine.specular * t.c) &&
       !close(engine.specular, engine.specular * t.c)) {
-    return "the surface colour in the specular term: the highlight is light reflected off the surface before "
+    return "the surface colour in the specular term: the highlight is light reflected off the "
+           "surface before "
            "it enters the paint, Ks Ij cos^p(alpha), the light's colour, without C";
   }
-  if (close(mine.specular, blinn_specular(t), 1e-7) && !close(engine.specular, blinn_specular(t), 1e-7)) {
-    return "Blinn instead of Phong: Phong's alpha is the angle between L and the mirror direction R of the view "
+  if (close(mine.specular, blinn_specular(t), 1e-7) &&
+      !close(engine.specular, blinn_specular(t), 1e-7)) {
+    return "Blinn instead of Phong: Phong's alpha is the angle between L and the mirror direction "
+           "R of the view "
            "ray, cos(alpha) = R.L; Blinn's N.H with the half-way vector gives a wider highlight";
   }
   const double r_dot_l = glm::dot(t.mirror, t.to_light);
   if (r_dot_l < 0.0 && mine.specular != Color(0.0)) {
-    return "a negative cos(alpha) counts as 0: the light is more than 90 degrees from the mirror direction";
+    return "a negative cos(alpha) counts as 0: the light is more than 90 degrees from the mirror "
+           "direction";
   }
-  if (close(mine.specular, t.m.ks * t.arriving * std::pow(std::max(0.0, n_dot_l), t.m.phong), 1e-7)) {
-    return "alpha is measured from the mirror direction of the view ray, not from the normal: cos(alpha) = R.L";
+  if (close(mine.specular, t.m.ks * t.arriving * std::pow(std::max(0.0, n_dot_l), t.m.phong),
+            1e-7)) {
+    return "alpha is measured from the mirror direction of the view ray, not from the normal: "
+           "cos(alpha) = R.L";
   }
   if (!close(mine.cos_alpha, engine.cos_alpha)) {
     return "cos_alpha is mirror.to_light, clamped at 0 (and 0 for a light behind the surface)";
@@ -223,44 +233,59 @@ struct FactorMistake {
   double (*factor)(LightType type, double a, double lim);
 };
 const FactorMistake kFactorMistakes[] = {
-    {"the spot's cone compared with a cosine: Lim is an angle (radians); compare the angle a with Lim, or "
+    {"the spot's cone compared with a cosine: Lim is an angle (radians); compare the angle a with "
+     "Lim, or "
      "cos(a) with cos(Lim) (inside the cone means a <= Lim, that is cos(a) >= cos(Lim))",
      [](LightType t, double a, double lim) { return spot_rule(t, a, lim, std::cos(a) >= lim); }},
-    {"the spot's cone compared with a cosine: Lim is an angle (radians); compare the angle a with Lim, or "
+    {"the spot's cone compared with a cosine: Lim is an angle (radians); compare the angle a with "
+     "Lim, or "
      "cos(a) with cos(Lim) (inside the cone means a <= Lim, that is cos(a) >= cos(Lim))",
-     [](LightType t, double a, double lim) { return spot_rule(t, a, lim, std::cos(a) <= std::cos(lim)); }},
-    {"the angle is between Dir and the direction from the light TO the point (point - position), not the "
+     [](LightType t, double a, double lim) {
+       return spot_rule(t, a, lim, std::cos(a) <= std::cos(lim));
+     }},
+    {"the angle is between Dir and the direction from the light TO the point (point - position), "
+     "not the "
      "other way round",
-     [](LightType t, double a, double lim) { return spot_rule(t, M_PI - a, lim, M_PI - a <= lim); }},
+     [](LightType t, double a, double lim) {
+       return spot_rule(t, M_PI - a, lim, M_PI - a <= lim);
+     }},
     {"the fall-off runs the wrong way: 1 on the cone's axis, 0 at its edge, 1 - a / Lim",
-     [](LightType t, double a, double lim) { return t == LightType::spot ? double(a <= lim) : a <= lim ? a / lim : 0.0; }},
+     [](LightType t, double a, double lim) {
+       return t == LightType::spot ? double(a <= lim) : a <= lim ? a / lim : 0.0;
+     }},
     {"the fall-off is linear in the angle a, 1 - a / Lim, not in its cosine",
      [](LightType t, double a, double lim) {
        return t == LightType::spot ? double(a <= lim)
               : a <= lim           ? (std::cos(a) - std::cos(lim)) / (1.0 - std::cos(lim))
                                    : 0.0;
      }},
-    {"spot and spot_falloff mixed up: a hard spot is 1 everywhere inside its cone, spot_falloff is 1 - a / Lim",
+    {"spot and spot_falloff mixed up: a hard spot is 1 everywhere inside its cone, spot_falloff is "
+     "1 - a / Lim",
      [](LightType t, double a, double lim) {
-       return spot_rule(t == LightType::spot ? LightType::spot_falloff : LightType::spot, a, lim, a <= lim);
+       return spot_rule(t == LightType::spot ? LightType::spot_falloff : LightType::spot, a, lim,
+                        a <= lim);
      }},
 };
 
 // Recognises a mistake by asking the student's function about points of the same light at angles
 // from 0 to 1.6 Lim: the mistake must predict every answer.
-std::string factor_hint(const FactorInput& f, double (*yours)(const Light&, const Vec3&), double mine) {
+std::string factor_hint(const FactorInput& f, double (*yours)(const Light&, const Vec3&),
+                        double mine) {
   if (f.light.type == LightType::omni) return "an omni light shines everywhere: its factor is 1";
-  if (f.angle < 0.0) return "a point at the light itself: the factor is 1 (and no division by a length of 0)";
+  if (f.angle < 0.0)
+    return "a point at the light itself: the factor is 1 (and no division by a length of 0)";
   std::mt19937 rng(56);
   std::vector<std::pair<double, double>> probes = {{f.angle, mine}};  // (angle, your factor)
   for (int k = 0; k <= 32; ++k) {
     const double a = 1.6 * f.light.cone * (k + 0.37) / 32;
     if (std::abs(a - f.light.cone) < 1e-6) continue;
-    probes.emplace_back(a, yours(f.light, f.light.position + 2.0 * at_angle(f.light.direction, a, rng)));
+    probes.emplace_back(
+        a, yours(f.light, f.light.position + 2.0 * at_angle(f.light.direction, a, rng)));
   }
   for (const FactorMistake& m : kFactorMistakes) {
     bool all = true;
-    for (const auto& [a, y] : probes) all = all && close(y, m.factor(f.light.type, a, f.light.cone), 1e-6);
+    for (const auto& [a, y] : probes)
+      all = all && close(y, m.factor(f.light.type, a, f.light.cone), 1e-6);
     if (all) return m.hint;
   }
   const double engine = spot_factor(f.light, f.point);
@@ -292,8 +317,9 @@ struct Barycentric {
 
 // The corners, the centroid, points on the edges and random points inside the triangle.
 std::vector<Barycentric> barycentrics() {
-  std::vector<Barycentric> b = {{0.0, 0.0, "corner A"}, {1.0, 0.0, "corner B"}, {0.0, 1.0, "corner C"},
-                                {1.0 / 3, 1.0 / 3, "the centroid"}, {0.2, 0.7, ""}, {0.5, 0.0, "edge AB"},
+  std::vector<Barycentric> b = {{0.0, 0.0, "corner A"}, {1.0, 0.0, "corner B"},
+                                {0.0, 1.0, "corner C"}, {1.0 / 3, 1.0 / 3, "the centroid"},
+                                {0.2, 0.7, ""},         {0.5, 0.0, "edge AB"},
                                 {0.0, 0.5, "edge AC"}};
   std::mt19937 rng(50);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -320,23 +346,30 @@ std::vector<Corners> normal_corners() {
   std::vector<Corners> c;
   for (int k = 0; k < 40; ++k) {
     const Vec3 n = random_unit(rng);
-    c.push_back({n, glm::normalize(n + 0.4 * random_unit(rng)), glm::normalize(n + 0.4 * random_unit(rng)), ""});
+    c.push_back({n, glm::normalize(n + 0.4 * random_unit(rng)),
+                 glm::normalize(n + 0.4 * random_unit(rng)), ""});
   }
   const Vec3 z{0.0, 0.0, 1.0};
-  c.push_back({z, -z, glm::normalize(Vec3(1.0, 0.0, 1.0)), "opposite normals at A and B: their blend at u = 0.5 is 0"});
+  c.push_back({z, -z, glm::normalize(Vec3(1.0, 0.0, 1.0)),
+               "opposite normals at A and B: their blend at u = 0.5 is 0"});
   return c;
 }
 
-Vec3 blend(const Vec3& a, const Vec3& b, const Vec3& c, double u, double v) { return (1.0 - u - v) * a + u * b + v * c; }
+Vec3 blend(const Vec3& a, const Vec3& b, const Vec3& c, double u, double v) {
+  return (1.0 - u - v) * a + u * b + v * c;
+}
 
-std::string normal_hint(const Corners& k, const Barycentric& b, const Vec3& mine, const Vec3& engine) {
+std::string normal_hint(const Corners& k, const Barycentric& b, const Vec3& mine,
+                        const Vec3& engine) {
   const Vec3 sum = blend(k.na, k.nb, k.nc, b.u, b.v);
   if (std::isnan(mine.x) || std::isnan(mine.y) || std::isnan(mine.z)) {
-    return "the blend of the corner normals can be 0 (opposite normals): return (0, 0, 0) then, instead of "
+    return "the blend of the corner normals can be 0 (opposite normals): return (0, 0, 0) then, "
+           "instead of "
            "dividing by a length of 0";
   }
   if (close(mine, sum) && glm::length(sum) > 0.0) {
-    return "an unnormalised direction: the blend of unit normals is shorter than 1 inside the triangle; divide "
+    return "an unnormalised direction: the blend of unit normals is shorter than 1 inside the "
+           "triangle; divide "
            "it by its length";
   }
   const auto matches = [&](const Vec3& s) {
@@ -344,7 +377,8 @@ std::string normal_hint(const Corners& k, const Barycentric& b, const Vec3& mine
     return len > 0.0 && (close(mine, s / len) || close(mine, s));
   };
   if (matches(blend(k.na, k.nc, k.nb, b.u, b.v))) {
-    return "u and v swapped: the point is (1 - u - v) A + u B + v C, so u weighs B's normal and v weighs C's";
+    return "u and v swapped: the point is (1 - u - v) A + u B + v C, so u weighs B's normal and v "
+           "weighs C's";
   }
   if (matches(b.u * k.na + b.v * k.nb + (1.0 - b.u - b.v) * k.nc) ||
       matches(b.v * k.na + (1.0 - b.u - b.v) * k.nb + b.u * k.nc)) {
@@ -368,21 +402,24 @@ SlotVerdict check_interpolate_normal(const PlugIns& yours) {
       const Vec3 mine = yours.interpolate_normal(k.na, k.nb, k.nc, b.u, b.v);
       const Vec3 engine = interpolate_normal(k.na, k.nb, k.nc, b.u, b.v);
       if (close(mine, engine)) continue;
-      std::string input = "na " + show(k.na) + ", nb " + show(k.nb) + ", nc " + show(k.nc) + ", " + show_uv(b);
+      std::string input =
+          "na " + show(k.na) + ", nb " + show(k.nb) + ", nc " + show(k.nc) + ", " + show_uv(b);
       if (!k.what.empty()) input += ": " + k.what;
-      return failed(slot, input, show(mine) + " (length " + show(glm::length(mine)) + ")", show(engine),
-                    difference(mine, engine), normal_hint(k, b, mine, engine));
+      return failed(slot, input, show(mine) + " (length " + show(glm::length(mine)) + ")",
+                    show(engine), difference(mine, engine), normal_hint(k, b, mine, engine));
     }
   }
   return passed(slot, count);
 }
 
-std::string uv_hint(const Vec2& ta, const Vec2& tb, const Vec2& tc, const Barycentric& b, const Vec2& mine) {
+std::string uv_hint(const Vec2& ta, const Vec2& tb, const Vec2& tc, const Barycentric& b,
+                    const Vec2& mine) {
   const auto blend2 = [](const Vec2& a, const Vec2& p, const Vec2& q, double u, double v) {
     return (1.0 - u - v) * a + u * p + v * q;
   };
   if (close(mine, blend2(ta, tc, tb, b.u, b.v))) {
-    return "u and v swapped: the point is (1 - u - v) A + u B + v C, so u weighs B's coordinates and v C's";
+    return "u and v swapped: the point is (1 - u - v) A + u B + v C, so u weighs B's coordinates "
+           "and v C's";
   }
   const Vec2 right = blend2(ta, tb, tc, b.u, b.v);
   if (glm::length(right) > 0.0 && close(mine, right / glm::length(right))) {
@@ -404,7 +441,8 @@ SlotVerdict check_interpolate_uv(const PlugIns& yours) {
                                               {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)}};
   std::mt19937 rng(52);
   std::uniform_real_distribution<double> u(-2.0, 3.0);
-  for (int k = 0; k < 20; ++k) corners.push_back({Vec2(u(rng), u(rng)), Vec2(u(rng), u(rng)), Vec2(u(rng), u(rng))});
+  for (int k = 0; k < 20; ++k)
+    corners.push_back({Vec2(u(rng), u(rng)), Vec2(u(rng), u(rng)), Vec2(u(rng), u(rng))});
   int count = 0;
   for (const auto& [ta, tb, tc] : corners) {
     for (const Barycentric& b : points) {
@@ -412,8 +450,9 @@ SlotVerdict check_interpolate_uv(const PlugIns& yours) {
       const Vec2 mine = yours.interpolate_uv(ta, tb, tc, b.u, b.v);
       const Vec2 engine = interpolate_uv(ta, tb, tc, b.u, b.v);
       if (close(mine, engine)) continue;
-      return failed(slot, "ta " + show(ta) + ", tb " + show(tb) + ", tc " + show(tc) + ", " + show_uv(b), show(mine),
-                    show(engine), show(mine - engine), uv_hint(ta, tb, tc, b, mine));
+      return failed(slot,
+                    "ta " + show(ta) + ", tb " + show(tb) + ", tc " + show(tc) + ", " + show_uv(b),
+                    show(mine), show(engine), show(mine - engine), uv_hint(ta, tb, tc, b, mine));
     }
   }
   return passed(slot, count);
@@ -430,35 +469,47 @@ std::string texel_hint(int w, int h, const Vec2& uv, const std::pair<int, int>& 
   const double s = uv.x - std::floor(uv.x), t = uv.y - std::floor(uv.y);
   const int up_row = std::min(h - 1, static_cast<int>(t * h));
   if (mine.first == engine.first && mine.second == up_row && up_row != engine.second) {
-    return "v not flipped: v runs bottom to top, but row 0 is the image's top row, so the row comes from 1 - v";
+    return "v not flipped: v runs bottom to top, but row 0 is the image's top row, so the row "
+           "comes from 1 - v";
   }
   const auto rounded = [](double x, int n) { return static_cast<int>(std::lround(x * n)); };
   const int rx = rounded(s, w), ry = rounded(1.0 - t, h);
   if ((mine.first == rx || mine.first == rx % w || mine.first == std::min(rx, w - 1)) &&
-      (mine.second == ry || mine.second == ry % h || mine.second == std::min(ry, h - 1)) && mine != engine) {
-    return "rounding instead of floor: texel k covers [k, k + 1) of the scaled coordinate, so the texel whose "
+      (mine.second == ry || mine.second == ry % h || mine.second == std::min(ry, h - 1)) &&
+      mine != engine) {
+    return "rounding instead of floor: texel k covers [k, k + 1) of the scaled coordinate, so the "
+           "texel whose "
            "centre is nearest is floor(s * width), not round(s * width)";
   }
   if (mine.first < 0 || mine.second < 0 || mine.first >= w || mine.second >= h) {
     return uv.x < 0.0 || uv.y < 0.0 || uv.x >= 1.0 || uv.y >= 1.0
-               ? "outside the image: the texture repeats, so take the fractional parts of u and v first (u - floor(u), "
+               ? "outside the image: the texture repeats, so take the fractional parts of u and v "
+                 "first (u - floor(u), "
                  "also for negative u)"
                : "outside the image: the point at the edge (s * width = width) is the last texel";
   }
   if ((uv.x < 0.0 || uv.x >= 1.0 || uv.y < 0.0 || uv.y >= 1.0)) {
-    return "the texture repeats: u - floor(u) (not fmod, which keeps the sign of a negative u, and not a clamp)";
+    return "the texture repeats: u - floor(u) (not fmod, which keeps the sign of a negative u, and "
+           "not a clamp)";
   }
   return "";
 }
 
 // A point exactly on the edge between two texels (0.1 of a 480-row image is row 48.000...) is as
 // near to the centre on either side: either answer is right there.
-bool on_texel_edge(int w, int h, const Vec2& uv, const std::pair<int, int>& mine, const std::pair<int, int>& engine) {
-  const auto near_edge = [](double x) { return std::abs(x - std::round(x)) < 1e-9 * std::max(1.0, std::abs(x)); };
-  const auto neighbour = [](int a, int b, int n) { return a == b || std::abs(a - b) == 1 || std::abs(a - b) == n - 1; };
+bool on_texel_edge(int w, int h, const Vec2& uv, const std::pair<int, int>& mine,
+                   const std::pair<int, int>& engine) {
+  const auto near_edge = [](double x) {
+    return std::abs(x - std::round(x)) < 1e-9 * std::max(1.0, std::abs(x));
+  };
+  const auto neighbour = [](int a, int b, int n) {
+    return a == b || std::abs(a - b) == 1 || std::abs(a - b) == n - 1;
+  };
   const double s = (uv.x - std::floor(uv.x)) * w, t = (1.0 - (uv.y - std::floor(uv.y))) * h;
-  const bool x_ok = mine.first == engine.first || (near_edge(s) && neighbour(mine.first, engine.first, w));
-  const bool y_ok = mine.second == engine.second || (near_edge(t) && neighbour(mine.second, engine.second, h));
+  const bool x_ok =
+      mine.first == engine.first || (near_edge(s) && neighbour(mine.first, engine.first, w));
+  const bool y_ok =
+      mine.second == engine.second || (near_edge(t) && neighbour(mine.second, engine.second, h));
   return x_ok && y_ok && mine.first >= 0 && mine.first < w && mine.second >= 0 && mine.second < h;
 }
 
@@ -466,8 +517,8 @@ SlotVerdict check_nearest_texel(const PlugIns& yours) {
   const char* slot = "nearest_texel";
   if (!yours.nearest_texel) return not_written(slot);
   std::vector<std::pair<int, int>> sizes = {{512, 512}, {4, 2}, {7, 3}, {1, 1}, {640, 480}};
-  std::vector<Vec2> uvs = {Vec2(0.1, 0.1), Vec2(0.9, 0.2), Vec2(0.3, 0.8), Vec2(0.0, 0.3), Vec2(0.6, 0.0),
-                           Vec2(1.0, 0.3), Vec2(-0.25, 0.3), Vec2(2.6, -1.3)};
+  std::vector<Vec2> uvs = {Vec2(0.1, 0.1), Vec2(0.9, 0.2), Vec2(0.3, 0.8),   Vec2(0.0, 0.3),
+                           Vec2(0.6, 0.0), Vec2(1.0, 0.3), Vec2(-0.25, 0.3), Vec2(2.6, -1.3)};
   std::mt19937 rng(53);
   std::uniform_real_distribution<double> u(-3.0, 3.0);
   for (int k = 0; k < 400; ++k) uvs.emplace_back(u(rng), u(rng));
@@ -478,7 +529,9 @@ SlotVerdict check_nearest_texel(const PlugIns& yours) {
       const auto mine = yours.nearest_texel(w, h, uv);
       const auto engine = nearest_texel_of(w, h, uv);
       if (mine == engine || on_texel_edge(w, h, uv, mine, engine)) continue;
-      return failed(slot, "an image of " + std::to_string(w) + " x " + std::to_string(h) + " texels, uv " + show(uv),
+      return failed(slot,
+                    "an image of " + std::to_string(w) + " x " + std::to_string(h) +
+                        " texels, uv " + show(uv),
                     show_texel(mine), show_texel(engine), "", texel_hint(w, h, uv, mine, engine));
     }
   }

@@ -52,29 +52,38 @@ double unflipped_share(const Material& m, double index, const Vec3& normal, cons
   return m.part() * (1.0 - fresnel_unpolarised(1.0, index, t->cos_incident, t->cos_transmitted));
 }
 
-std::string transmission_hint(TransparencyModel model, const Surface& s, const Vec3& n, const Vec3& d,
-                              double mine, double engine) {
+std::string transmission_hint(TransparencyModel model, const Surface& s, const Vec3& n,
+                              const Vec3& d, double mine, double engine) {
   const Material& m = s.material;
-  const TransparencyModel other =
-      model == TransparencyModel::simple ? TransparencyModel::refraction : TransparencyModel::simple;
+  const TransparencyModel other = model == TransparencyModel::simple ? TransparencyModel::refraction
+                                                                     : TransparencyModel::simple;
   if (model == TransparencyModel::simple) {
     if (close(mine, surface_transmission(other, m, s.index, n, d)))
-      return "the simple model lets through Kt, the material's own number: Part (1 - F) is the refraction model's";
+      return "the simple model lets through Kt, the material's own number: Part (1 - F) is the "
+             "refraction model's";
     return "in the simple transparency model one crossing lets through Kt, whatever the angle";
   }
-  if (engine == 0.0 && s.index > kMetalIndex) return "a metal (index above 10000) reflects only: it stops the light";
-  if (engine == 0.0 && m.part() <= 0.0) return "in the refraction model a surface with Part = 0 is opaque, whatever its Kt";
-  if (close(mine, m.kt)) return "Kt is the simple model's; the refraction model lets through Part (1 - F)";
-  if (close(mine, m.part())) return "Part alone: Fresnel reflects F of what crosses, so the share is Part (1 - F)";
+  if (engine == 0.0 && s.index > kMetalIndex)
+    return "a metal (index above 10000) reflects only: it stops the light";
+  if (engine == 0.0 && m.part() <= 0.0)
+    return "in the refraction model a surface with Part = 0 is opaque, whatever its Kt";
+  if (close(mine, m.kt))
+    return "Kt is the simple model's; the refraction model lets through Part (1 - F)";
+  if (close(mine, m.part()))
+    return "Part alone: Fresnel reflects F of what crosses, so the share is Part (1 - F)";
   if (m.part() > 0.0 && engine > 0.0) {
     const double one_minus_f = engine / m.part();
-    if (close(mine, one_minus_f)) return "1 - F alone: the material keeps its own share too, Part (1 - F)";
+    if (close(mine, one_minus_f))
+      return "1 - F alone: the material keeps its own share too, Part (1 - F)";
     if (close(mine, m.part() * (1.0 - one_minus_f)))
-      return "F is the share Fresnel reflects; the feeler carries what is transmitted, Part (1 - F)";
+      return "F is the share Fresnel reflects; the feeler carries what is transmitted, Part (1 - "
+             "F)";
   }
   if (glm::dot(d, n) > 0.0 && close(mine, unflipped_share(m, s.index, n, d)))
-    return "the normal not flipped: the feeler is leaving the object here (direction . normal > 0), and Snell's "
-           "law needs the normal on the side the feeler comes from, -normal (facing the wrong side before Snell)";
+    return "the normal not flipped: the feeler is leaving the object here (direction . normal > "
+           "0), and Snell's "
+           "law needs the normal on the side the feeler comes from, -normal (facing the wrong side "
+           "before Snell)";
   return "";
 }
 
@@ -109,9 +118,10 @@ SlotVerdict check_surface_transmission(const PlugIns& yours) {
         const double mine = yours.surface_transmission(model, s.material, s.index, n, d);
         const double engine = surface_transmission(model, s.material, s.index, n, d);
         if (close(mine, engine)) continue;
-        const std::string input = std::string(model == TransparencyModel::simple ? "simple" : "refraction") +
-                                  " model, " + s.name + ", face normal " + show(n) + ", feeler direction " +
-                                  show(d) + " (direction . normal = " + show(glm::dot(d, n)) + ")";
+        const std::string input =
+            std::string(model == TransparencyModel::simple ? "simple" : "refraction") + " model, " +
+            s.name + ", face normal " + show(n) + ", feeler direction " + show(d) +
+            " (direction . normal = " + show(glm::dot(d, n)) + ")";
         return failed(slot, input, show(mine), show(engine), difference(mine, engine),
                       transmission_hint(model, s, n, d, mine, engine));
       }
@@ -128,8 +138,8 @@ std::string describe(const std::vector<FeelerCrossing>& crossings) {
   for (const auto& c : crossings) {
     s += s.empty() ? "" : ", ";
     char b[160];
-    std::snprintf(b, sizeof b, "{t %.17g, triangle %u, object %u, transmission %s}", c.t, c.triangle, c.object,
-                  show(c.transmission).c_str());
+    std::snprintf(b, sizeof b, "{t %.17g, triangle %u, object %u, transmission %s}", c.t,
+                  c.triangle, c.object, show(c.transmission).c_str());
     s += b;
   }
   return s;
@@ -137,7 +147,8 @@ std::string describe(const std::vector<FeelerCrossing>& crossings) {
 
 std::string describe(const FeelerResult& r) {
   std::string s = "transmittance " + show(r.transmittance) + ", blockers [";
-  for (size_t i = 0; i < r.blockers.size(); ++i) s += (i ? ", " : "") + std::to_string(r.blockers[i]);
+  for (size_t i = 0; i < r.blockers.size(); ++i)
+    s += (i ? ", " : "") + std::to_string(r.blockers[i]);
   return s + "]";
 }
 
@@ -158,47 +169,70 @@ FeelerResult combine(const std::vector<FeelerCrossing>& cs, Merge merge, bool mu
       const bool same_object = cs[i - 1].object == cs[i].object;
       const bool same_t = cs[i].t - cs[i - 1].t <= 1e-9 * (1.0 + cs[i].t);
       switch (merge) {
-        case Merge::engine: one = same_object && same_t; break;
-        case Merge::none: one = false; break;
-        case Merge::exact_distance: one = same_object && cs[i].t == cs[i - 1].t; break;
-        case Merge::any_object: one = same_t; break;
-        case Merge::any_distance: one = same_object; break;
+        case Merge::engine:
+          one = same_object && same_t;
+          break;
+        case Merge::none:
+          one = false;
+          break;
+        case Merge::exact_distance:
+          one = same_object && cs[i].t == cs[i - 1].t;
+          break;
+        case Merge::any_object:
+          one = same_t;
+          break;
+        case Merge::any_distance:
+          one = same_object;
+          break;
       }
     }
     if (one) continue;
     r.blockers.push_back(cs[i].triangle);
-    if (multiply) r.transmittance *= cs[i].transmission;
-    else r.transmittance += cs[i].transmission;
+    if (multiply)
+      r.transmittance *= cs[i].transmission;
+    else
+      r.transmittance += cs[i].transmission;
   }
   return r;
 }
 
-std::string combine_hint(const std::vector<FeelerCrossing>& cs, const FeelerResult& mine, const FeelerResult& engine) {
-  if (engine.blockers.size() > 1 && mine.blockers.size() <= 1 && close(mine.transmittance, cs.front().transmission))
-    return "the first blocker only: a feeler must see every surface up to the light, and multiply what each lets "
+std::string combine_hint(const std::vector<FeelerCrossing>& cs, const FeelerResult& mine,
+                         const FeelerResult& engine) {
+  if (engine.blockers.size() > 1 && mine.blockers.size() <= 1 &&
+      close(mine.transmittance, cs.front().transmission))
+    return "the first blocker only: a feeler must see every surface up to the light, and multiply "
+           "what each lets "
            "through (a glass ball is two surfaces; an opaque one anywhere makes it 0)";
   if (close(mine.transmittance, combine(cs, Merge::engine, false).transmittance) ||
       close(mine.transmittance, std::min(1.0, combine(cs, Merge::engine, false).transmittance)))
-    return "transmissions added instead of multiplied: each surface lets through its share of what reached it, "
+    return "transmissions added instead of multiplied: each surface lets through its share of what "
+           "reached it, "
            "so the shares multiply";
   if (same(mine, combine(cs, Merge::none)))
-    return "no merge of one surface's crossings at one distance: a feeler through an edge shared by two triangles "
-           "of one object hits both (the tie rule, lesson 2), but crosses the surface once -- it was counted twice";
+    return "no merge of one surface's crossings at one distance: a feeler through an edge shared "
+           "by two triangles "
+           "of one object hits both (the tie rule, lesson 2), but crosses the surface once -- it "
+           "was counted twice";
   if (same(mine, combine(cs, Merge::exact_distance)))
-    return "the two hits of a shared edge come from two triangle tests and may differ in the last bits: one "
+    return "the two hits of a shared edge come from two triangle tests and may differ in the last "
+           "bits: one "
            "distance means equal to a relative 1e-9, t2 - t1 <= 1e-9 (1 + t2), not t1 == t2";
   if (same(mine, combine(cs, Merge::any_object)))
-    return "the merge too wide: hits of different objects at one distance are two surfaces (two objects touching), "
+    return "the merge too wide: hits of different objects at one distance are two surfaces (two "
+           "objects touching), "
            "each lets through its own share; merge only hits of the same object";
   if (same(mine, combine(cs, Merge::any_distance)))
-    return "the merge too wide: one object crossed at two distances is two crossings (entering and leaving a ball); "
+    return "the merge too wide: one object crossed at two distances is two crossings (entering and "
+           "leaving a ball); "
            "merge only hits of the same object at the same distance";
   if (close(mine.transmittance, engine.transmittance) && mine.blockers != engine.blockers) {
     std::vector<uint32_t> a = mine.blockers, b = engine.blockers;
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
-    if (a == b) return "the blockers nearest first, in the order the crossings come along the feeler";
-    return "of the hits merged into one crossing, the blocker listed is the first of them (the lower triangle index)";
+    if (a == b)
+      return "the blockers nearest first, in the order the crossings come along the feeler";
+    return "of the hits merged into one crossing, the blocker listed is the first of them (the "
+           "lower triangle index)";
   }
   return "";
 }
@@ -211,11 +245,13 @@ std::vector<std::vector<FeelerCrossing>> crossing_lists() {
   out.push_back({});
   out.push_back({{1.5, 7, 0, 0.86}});
   out.push_back({{1.5, 7, 0, 0.0}});
-  out.push_back({{1.0, 3, 1, 0.86}, {2.0, 9, 1, 0.7}});                      // a ball: in, then out
-  out.push_back({{1.0, 3, 1, 0.86}, {1.0, 4, 1, 0.86}, {2.0, 9, 1, 0.7}});   // in through an edge
-  out.push_back({{1.0, 3, 1, 0.86}, {1.0, 4, 2, 0.5}, {2.0, 9, 1, 0.7}});    // two objects touching
-  out.push_back({{1.0, 3, 1, 0.86}, {1.0 + 2e-16, 4, 1, 0.86}, {2.0, 9, 1, 0.7}, {2.0, 10, 1, 0.7}});
-  out.push_back({{0.5, 12, 2, 0.9}, {0.5, 13, 2, 0.9}, {0.5, 14, 2, 0.9}, {3.0, 2, 0, 0.0}});  // a vertex
+  out.push_back({{1.0, 3, 1, 0.86}, {2.0, 9, 1, 0.7}});                     // a ball: in, then out
+  out.push_back({{1.0, 3, 1, 0.86}, {1.0, 4, 1, 0.86}, {2.0, 9, 1, 0.7}});  // in through an edge
+  out.push_back({{1.0, 3, 1, 0.86}, {1.0, 4, 2, 0.5}, {2.0, 9, 1, 0.7}});   // two objects touching
+  out.push_back(
+      {{1.0, 3, 1, 0.86}, {1.0 + 2e-16, 4, 1, 0.86}, {2.0, 9, 1, 0.7}, {2.0, 10, 1, 0.7}});
+  out.push_back(
+      {{0.5, 12, 2, 0.9}, {0.5, 13, 2, 0.9}, {0.5, 14, 2, 0.9}, {3.0, 2, 0, 0.0}});  // a vertex
   std::mt19937 rng(606);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < 300; ++k) {
@@ -229,7 +265,8 @@ std::vector<std::vector<FeelerCrossing>> crossing_lists() {
       const double r = u(rng);
       const int hits = r < 0.6 ? 1 : r < 0.9 ? 2 : 3;  // 2 or 3: an edge or a vertex
       for (int h = 0; h < hits; ++h) {
-        const double tie = h == 0 || u(rng) < 0.5 ? t : std::nextafter(std::nextafter(t, 10.0), 10.0);
+        const double tie =
+            h == 0 || u(rng) < 0.5 ? t : std::nextafter(std::nextafter(t, 10.0), 10.0);
         cs.push_back({tie, triangle, object, share});
         triangle += 1 + static_cast<uint32_t>(u(rng) * 5);
       }
@@ -252,7 +289,8 @@ SlotVerdict check_combine_crossings(const PlugIns& yours) {
     const FeelerResult mine = yours.combine_crossings(cs);
     const FeelerResult engine = combine_crossings(cs);
     if (same(mine, engine)) continue;
-    return failed(slot, "crossings along the feeler " + describe(cs), describe(mine), describe(engine),
+    return failed(slot, "crossings along the feeler " + describe(cs), describe(mine),
+                  describe(engine),
                   "transmittance " + difference(mine.transmittance, engine.transmittance),
                   combine_hint(cs, mine, engine));
   }

@@ -17,7 +17,8 @@ TEST(lesson_07, reference_image) {
   options.stage = Stage::hierarchies;
   const Image image = test::render_scene_file("lessons/07-hierarchies/scene.json", options);
   const Image reference = read_image(test::source_path("lessons/07-hierarchies/reference.png"));
-  const auto d = test::compare_images(image, reference, 1.5 / 255, test::output_dir("lesson_07") + "/difference.png");
+  const auto d = test::compare_images(image, reference, 1.5 / 255,
+                                      test::output_dir("lesson_07") + "/difference.png");
   ASSERT_TRUE(d.same_size);
   EXPECT_EQ(d.pixels_over, 0) << "largest difference " << d.largest;
 }
@@ -28,7 +29,8 @@ TEST(lesson_07, hierarchies_equal_shadows_with_brute_force) {
   options.stage = Stage::hierarchies;  // the sphere tree, nearest first
   const Image tree = test::render_scene_file("lessons/07-hierarchies/scene.json", options, 80, 60);
   options.sphere_tree_nearest_first = false;  // --sphere-order original
-  const Image original = test::render_scene_file("lessons/07-hierarchies/scene.json", options, 80, 60);
+  const Image original =
+      test::render_scene_file("lessons/07-hierarchies/scene.json", options, 80, 60);
   options.stage = Stage::shadows;
   options.accel = AccelKind::brute;
   const Image brute = test::render_scene_file("lessons/07-hierarchies/scene.json", options, 80, 60);
@@ -37,7 +39,8 @@ TEST(lesson_07, hierarchies_equal_shadows_with_brute_force) {
   const std::string dir = test::output_dir("lesson_07_equal");
   EXPECT_EQ(test::compare_images(tree, brute, 0.0, dir + "/tree-vs-brute.png").pixels_over, 0)
       << "stage hierarchies must equal stage shadows with --accel brute pixel for pixel";
-  EXPECT_EQ(test::compare_images(original, brute, 0.0, dir + "/original-vs-brute.png").pixels_over, 0);
+  EXPECT_EQ(test::compare_images(original, brute, 0.0, dir + "/original-vs-brute.png").pixels_over,
+            0);
   EXPECT_EQ(test::compare_images(bvh, brute, 0.0, dir + "/bvh-vs-brute.png").pixels_over, 0);
 }
 

@@ -57,7 +57,8 @@ std::vector<std::string> pages() {
       out.push_back("lessons/" + entry.path().filename().string() + "/README.md");
   }
   for (const auto& entry : fs::directory_iterator(root / "docs")) {
-    if (entry.path().extension() == ".md") out.push_back("docs/" + entry.path().filename().string());
+    if (entry.path().extension() == ".md")
+      out.push_back("docs/" + entry.path().filename().string());
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -75,7 +76,8 @@ struct Excerpt {
 std::vector<std::string> sources_named_in(const std::string& line) {
   static const std::regex named("`((engine|student|cli|inspector)/[^`\\s:]+)(:[0-9]+)?`");
   std::vector<std::string> out;
-  for (auto it = std::sregex_iterator(line.begin(), line.end(), named); it != std::sregex_iterator(); ++it)
+  for (auto it = std::sregex_iterator(line.begin(), line.end(), named);
+       it != std::sregex_iterator(); ++it)
     out.push_back((*it)[1].str());
   return out;
 }
@@ -93,8 +95,10 @@ std::vector<Excerpt> engine_excerpts_of(const std::vector<std::string>& page) {
     Excerpt e;
     e.first_line = int(i) + 2;
     e.sources = sources_named_in(last_text_line);
-    for (++i; i < page.size() && trimmed(page[i]).rfind("```", 0) != 0; ++i) e.code.push_back(page[i]);
-    last_text_line = "```";  // a block right after a block is not introduced by the text before both
+    for (++i; i < page.size() && trimmed(page[i]).rfind("```", 0) != 0; ++i)
+      e.code.push_back(page[i]);
+    last_text_line =
+        "```";  // a block right after a block is not introduced by the text before both
     if (is_cpp && !e.sources.empty()) out.push_back(e);
   }
   return out;
@@ -122,8 +126,8 @@ TEST_P(Page, cites_code_by_name_not_by_line_number) {
   static const std::regex line_number("\\.(cpp|hpp):[0-9]+");
   for (size_t i = 0; i < page.size(); ++i) {
     EXPECT_FALSE(std::regex_search(page[i], line_number))
-        << GetParam() << ", line " << i + 1 << " cites code by line number (cite the function instead):\n  "
-        << page[i];
+        << GetParam() << ", line " << i + 1
+        << " cites code by line number (cite the function instead):\n  " << page[i];
   }
 }
 
@@ -162,14 +166,24 @@ INSTANTIATE_TEST_SUITE_P(excerpts, Page, testing::ValuesIn(pages()), test_name_o
 // The parser itself: a page's excerpt is found, checked in order, and elisions are skipped.
 TEST(excerpts, checker_finds_a_stale_line) {
   const std::vector<std::string> page = {
-      "From `engine/render/sample_points.cpp`, `pixel_sample_points`:", "", "```cpp",
-      "int f() {", "  // ...", "  return 1;", "}", "```", "```cpp", "not introduced", "```"};
+      "From `engine/render/sample_points.cpp`, `pixel_sample_points`:",
+      "",
+      "```cpp",
+      "int f() {",
+      "  // ...",
+      "  return 1;",
+      "}",
+      "```",
+      "```cpp",
+      "not introduced",
+      "```"};
   const auto excerpts = engine_excerpts_of(page);
   ASSERT_EQ(excerpts.size(), 1u);
   EXPECT_EQ(excerpts[0].sources, std::vector<std::string>{"engine/render/sample_points.cpp"});
   EXPECT_FALSE(first_line_not_standing(excerpts[0], "int f() {\n  int x;\n  return 1;\n}\n"));
   EXPECT_EQ(first_line_not_standing(excerpts[0], "int f() {\n  return 2;\n}\n"), "return 1;");
-  EXPECT_EQ(first_line_not_standing(excerpts[0], "  return 1;\nint f() {\n}\n"), "return 1;");  // order
+  EXPECT_EQ(first_line_not_standing(excerpts[0], "  return 1;\nint f() {\n}\n"),
+            "return 1;");  // order
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ TEST(lesson_03, the_traced_pixel_bounces_to_the_depth_limit) {
   for (int k = 0; k < 5; ++k) {
     SCOPED_TRACE(k);
     ASSERT_TRUE(tree.rays[k].surface.has_value());
-    EXPECT_EQ(scene.objects[tree.rays[k].surface->object].name, k % 2 == 0 ? "back mirror" : "front mirror");
+    EXPECT_EQ(scene.objects[tree.rays[k].surface->object].name,
+              k % 2 == 0 ? "back mirror" : "front mirror");
     const Color want = 0.2 * tree.rays[k].surface->color + 0.8 * tree.rays[k + 1].result.color;
     EXPECT_NEAR(glm::length(tree.rays[k].result.color - want), 0.0, 1e-12);
   }

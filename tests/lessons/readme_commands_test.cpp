@@ -26,7 +26,8 @@ std::vector<std::string> commands_in(const fs::path& readme) {
       continue;
     }
     // raystep and raystep-student, not raystep-bench (a benchmark) or raystep-inspect (a window)
-    if (in_block && (line.rfind("./build/bin/raystep ", 0) == 0 || line.rfind("./build/bin/raystep-student ", 0) == 0))
+    if (in_block && (line.rfind("./build/bin/raystep ", 0) == 0 ||
+                     line.rfind("./build/bin/raystep-student ", 0) == 0))
       out.push_back(line);
   }
   return out;
@@ -45,13 +46,16 @@ TEST(lessons, readme_commands_run) {
       // The plug-ins the lessons name (the engine's functions, the classic mistakes) are built
       // with the suite; this build's folder stands in for build/.
       for (size_t at; (at = cmd.find(" build/lessons/")) != std::string::npos;)
-        cmd.replace(at, std::string(" build/lessons").size(), std::string(" ") + RAYSTEP_PLUG_IN_DIR);
+        cmd.replace(at, std::string(" build/lessons").size(),
+                    std::string(" ") + RAYSTEP_PLUG_IN_DIR);
       const auto r = test::run_command("cd '" + root.string() + "' && mkdir -p out && " + cmd);
-      // A lesson may show a check failing on purpose (a classic mistake): that exits 1, as it should.
+      // A lesson may show a check failing on purpose (a classic mistake): that exits 1, as it
+      // should.
       const bool shows_a_failing_check = cmd.find("raystep-student") != std::string::npos &&
                                          cmd.find(" check ") != std::string::npos;
       if (shows_a_failing_check) {
-        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << readme << ": " << cmd << "\n" << r.output;
+        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << readme << ": " << cmd << "\n"
+                                                          << r.output;
       } else {
         EXPECT_EQ(r.exit_code, 0) << readme << ": " << cmd << "\n" << r.output;
       }

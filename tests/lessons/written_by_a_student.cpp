@@ -28,7 +28,8 @@ SamplePoints image_points(int x, int y, bool antialias) {
 Ray primary_ray(const Camera& c, double px, double py) {
   const double pixel = c.screen_width / c.width;  // square pixels
   const Vec3 centre = c.position + c.forward * c.screen_distance;
-  const Vec3 p = centre + c.right() * ((px - 0.5 * c.width) * pixel) + c.up * ((0.5 * c.height - py) * pixel);
+  const Vec3 p =
+      centre + c.right() * ((px - 0.5 * c.width) * pixel) + c.up * ((0.5 * c.height - py) * pixel);
   const Vec3 d = p - c.position;
   return {c.position, d / std::sqrt(glm::dot(d, d))};
 }
@@ -92,7 +93,8 @@ std::optional<Refraction> refract(const Vec3& i, const Vec3& n, double n1, doubl
 
 double fresnel(double n1, double n2, double cos1, double cos2) {
   const double s = (n1 * cos1 - n2 * cos2) / (n1 * cos1 + n2 * cos2);
-  const double p = (n2 * cos1 - n1 * cos2) / (n2 * cos1 + n1 * cos2);  // the sign does not matter: squared
+  const double p =
+      (n2 * cos1 - n1 * cos2) / (n2 * cos1 + n1 * cos2);  // the sign does not matter: squared
   return (s * s + p * p) / 2.0;
 }
 
@@ -118,14 +120,15 @@ PartSplit split_part(TransparencyModel model, const Material& m, double n2, bool
 double attenuation(double delta, double distance) { return std::exp(-(delta * distance)); }
 
 // Lesson 5.
-LightTerms light_terms(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror, const Vec3& l,
-                       const Color& arriving) {
+LightTerms light_terms(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror,
+                       const Vec3& l, const Color& arriving) {
   LightTerms t;
   t.n_dot_l = glm::dot(n, l);
   if (!(t.n_dot_l > 0.0)) return t;
   t.diffuse = (m.kd * t.n_dot_l) * c * arriving;
   t.cos_alpha = std::max(0.0, glm::dot(mirror, l));
-  if (t.cos_alpha > 0.0 && m.ks > 0.0) t.specular = arriving * (m.ks * std::pow(t.cos_alpha, m.phong));
+  if (t.cos_alpha > 0.0 && m.ks > 0.0)
+    t.specular = arriving * (m.ks * std::pow(t.cos_alpha, m.phong));
   return t;
 }
 
@@ -135,7 +138,8 @@ double light_factor(const Light& light, const Vec3& point) {
   const double len = glm::length(d);
   if (len == 0.0) return 1.0;
   const Vec3 u = d / len;
-  const double angle = std::atan2(glm::length(glm::cross(u, light.direction)), glm::dot(u, light.direction));
+  const double angle =
+      std::atan2(glm::length(glm::cross(u, light.direction)), glm::dot(u, light.direction));
   if (angle > light.cone) return 0.0;
   return light.type == LightType::spot ? 1.0 : 1.0 - angle / light.cone;
 }
@@ -172,7 +176,8 @@ FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings) {
   FeelerResult r;
   const FeelerCrossing* previous = nullptr;
   for (const FeelerCrossing& c : crossings) {
-    const bool same = previous && previous->object == c.object && c.t - previous->t <= 1e-9 * (1.0 + c.t);
+    const bool same =
+        previous && previous->object == c.object && c.t - previous->t <= 1e-9 * (1.0 + c.t);
     previous = &c;
     if (same) continue;
     r.blockers.push_back(c.triangle);
@@ -191,7 +196,8 @@ BoundingSphere triangle_sphere(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 BoundingSphere node_sphere(const std::vector<BoundingSphere>& spheres) {
-  Vec3 lo = spheres.front().center - spheres.front().radius, hi = spheres.front().center + spheres.front().radius;
+  Vec3 lo = spheres.front().center - spheres.front().radius,
+       hi = spheres.front().center + spheres.front().radius;
   for (const auto& s : spheres) {
     lo = glm::min(lo, s.center - s.radius);
     hi = glm::max(hi, s.center + s.radius);
@@ -210,7 +216,9 @@ int octant(const Vec3& p, const Vec3& centre) {
   return k;
 }
 
-bool is_big(double triangle_radius, double node_radius) { return 4.0 * triangle_radius > node_radius; }
+bool is_big(double triangle_radius, double node_radius) {
+  return 4.0 * triangle_radius > node_radius;
+}
 
 bool stays_leaf(size_t triangles, size_t to_split, size_t fullest) {
   if (triangles < 2) return true;

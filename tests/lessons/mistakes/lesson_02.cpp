@@ -14,7 +14,8 @@ EdgeFunctions edge_functions(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // Steps 3 to 5 once step 3 has said "inside" (steps 1-2 only save time, so they are left out).
-std::optional<TriangleHit> hit_when_inside(const Vec3& a, const Vec3& b, const Vec3& c, const EdgeFunctions& e) {
+std::optional<TriangleHit> hit_when_inside(const Vec3& a, const Vec3& b, const Vec3& c,
+                                           const EdgeFunctions& e) {
   const double nz = e.ab + e.bc + e.ca;
   if (nz == 0.0) return std::nullopt;
   const Vec3 n = glm::cross(b - a, c - a);

@@ -45,7 +45,8 @@ double fresnel_sum(double n1, double n2, double cos1, double cos2) {
 }
 
 // The refraction model without the metal rule.
-PartSplit split_without_metal(TransparencyModel model, const Material& m, double n2, bool tir, double f) {
+PartSplit split_without_metal(TransparencyModel model, const Material& m, double n2, bool tir,
+                              double f) {
   (void)n2;
   PartSplit s;
   if (model == TransparencyModel::simple) {

@@ -11,8 +11,8 @@ namespace {
 using namespace raystep;
 
 // N.L not clamped: a light behind the surface takes light away.
-LightTerms terms_unclamped(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror, const Vec3& l,
-                           const Color& arriving) {
+LightTerms terms_unclamped(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror,
+                           const Vec3& l, const Color& arriving) {
   LightTerms t;
   t.n_dot_l = glm::dot(n, l);
   t.diffuse = m.kd * c * arriving * t.n_dot_l;  // no test of N.L <= 0
@@ -22,8 +22,8 @@ LightTerms terms_unclamped(const Material& m, const Color& c, const Vec3& n, con
 }
 
 // The highlight in the surface's colour: Ks C Ij cos^p(alpha).
-LightTerms terms_coloured_highlight(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror,
-                                    const Vec3& l, const Color& arriving) {
+LightTerms terms_coloured_highlight(const Material& m, const Color& c, const Vec3& n,
+                                    const Vec3& mirror, const Vec3& l, const Color& arriving) {
   LightTerms t = light_terms(m, c, n, mirror, l, arriving);
   t.specular *= c;
   return t;
@@ -31,8 +31,8 @@ LightTerms terms_coloured_highlight(const Material& m, const Color& c, const Vec
 
 // Blinn's half-way vector instead of Phong's mirror direction (the view direction V recovered
 // from the mirror direction: V = 2 (N.R) N - R).
-LightTerms terms_blinn(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror, const Vec3& l,
-                       const Color& arriving) {
+LightTerms terms_blinn(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror,
+                       const Vec3& l, const Color& arriving) {
   LightTerms t;
   t.n_dot_l = glm::dot(n, l);
   if (t.n_dot_l <= 0.0) return t;
@@ -40,7 +40,8 @@ LightTerms terms_blinn(const Material& m, const Color& c, const Vec3& n, const V
   const Vec3 view = 2.0 * glm::dot(n, mirror) * n - mirror;
   const Vec3 h = glm::normalize(l + view);
   t.cos_alpha = std::max(0.0, glm::dot(n, h));
-  if (t.cos_alpha > 0.0 && m.ks > 0.0) t.specular = m.ks * arriving * std::pow(t.cos_alpha, m.phong);
+  if (t.cos_alpha > 0.0 && m.ks > 0.0)
+    t.specular = m.ks * arriving * std::pow(t.cos_alpha, m.phong);
   return t;
 }
 
@@ -79,7 +80,8 @@ Vec3 normal_swapped(const Vec3& na, const Vec3& nb, const Vec3& nc, double u, do
 // The nearest texel with v not turned upside down (row 0 is the top of the image).
 std::pair<int, int> texel_v_not_flipped(int width, int height, const Vec2& uv) {
   const double s = uv.x - std::floor(uv.x), t = uv.y - std::floor(uv.y);
-  return {std::min(width - 1, static_cast<int>(s * width)), std::min(height - 1, static_cast<int>(t * height))};
+  return {std::min(width - 1, static_cast<int>(s * width)),
+          std::min(height - 1, static_cast<int>(t * height))};
 }
 
 // The nearest texel rounded instead of floored.

@@ -22,7 +22,8 @@ double normal_as_given(TransparencyModel model, const Material& m, double index,
   if (model == TransparencyModel::simple) return m.kt;
   const double part = m.part();
   if (part <= 0.0 || index > kMetalIndex) return 0.0;
-  const auto t = plugged::refract(direction, n, 1.0, index);  // should face the feeler: -n when leaving
+  const auto t =
+      plugged::refract(direction, n, 1.0, index);  // should face the feeler: -n when leaving
   if (!t) return 0.0;
   return part * (1.0 - plugged::fresnel(1.0, index, t->cos_incident, t->cos_transmitted));
 }
@@ -41,7 +42,8 @@ FeelerResult added(const std::vector<FeelerCrossing>& crossings) {
 }
 
 // Part alone: the material's share without Fresnel's reflection at the surface.
-double no_fresnel(TransparencyModel model, const Material& m, double index, const Vec3&, const Vec3&) {
+double no_fresnel(TransparencyModel model, const Material& m, double index, const Vec3&,
+                  const Vec3&) {
   if (model == TransparencyModel::simple) return m.kt;
   return m.part() <= 0.0 || index > kMetalIndex ? 0.0 : m.part();
 }

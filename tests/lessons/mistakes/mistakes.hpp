@@ -22,7 +22,7 @@ struct Registrar {
 }  // namespace raystep::mistakes
 
 // RAYSTEP_MISTAKE(name) { p.slot = wrong_function; }
-#define RAYSTEP_MISTAKE(name)                                                               \
-  static void install_##name(raystep::PlugIns& p);                                          \
-  static const raystep::mistakes::Registrar registrar_##name(#name, install_##name);        \
+#define RAYSTEP_MISTAKE(name)                                                        \
+  static void install_##name(raystep::PlugIns& p);                                   \
+  static const raystep::mistakes::Registrar registrar_##name(#name, install_##name); \
   static void install_##name(raystep::PlugIns& p)

@@ -17,7 +17,8 @@ RAYSTEP_PLUG_IN(p) {
   const auto& r = raystep::mistakes::registry();
   const auto it = r.find(raystep_variant ? raystep_variant : "");
   if (it == r.end()) {
-    std::fprintf(stderr, "lesson-mistakes: no mistake named \"%s\"; there are:", raystep_variant ? raystep_variant : "");
+    std::fprintf(stderr, "lesson-mistakes: no mistake named \"%s\"; there are:",
+                 raystep_variant ? raystep_variant : "");
     for (const auto& [name, install] : r) std::fprintf(stderr, " %s", name.c_str());
     std::fprintf(stderr, "\n");
     std::exit(2);
