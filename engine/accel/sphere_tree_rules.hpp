@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vec.hpp"
+#include "geometry/sphere_frame.hpp"
 
 namespace raystep {
 
@@ -40,7 +41,7 @@ inline bool stays_leaf(size_t triangles, size_t to_split, size_t fullest_octant)
 // Step 3, the sphere test of the traversal, in the ray's frame (geometry/sphere_frame.hpp): the
 // +Z axis passes within the radius of the centre, and the sphere begins before t_max.
 inline bool sphere_hit_in_frame(const Vec3& c, double radius, double t_max) {
-  return c.x * c.x + c.y * c.y <= radius * radius && c.z + radius > 0.0 && c.z - radius < t_max;
+  return ray_frame_hits_sphere(c, radius) && c.z - radius < t_max;
 }
 
 }  // namespace raystep
