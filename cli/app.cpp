@@ -7,22 +7,21 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/temp_file.hpp"
 
 namespace raystep::cli {
 
 namespace {
-std::atomic<bool> g_interrupted{false};
-
 void on_sigint(int) {
   // Async-signal-safe only: remove unfinished output files; a second Ctrl-C exits at once.
   remove_all_uncommitted_temp_files();
-  if (g_interrupted.exchange(true)) ::_exit(kExitInterrupted);
+  if (raystep::request_interrupt()) ::_exit(kExitInterrupted);
 }
 }  // namespace
 
-bool interrupted() { return g_interrupted.load(); }
-const std::atomic<bool>* interrupt_flag() { return &g_interrupted; }
+bool interrupted() { return raystep::interrupt_requested(); }
+const std::atomic<bool>* interrupt_flag() { return raystep::interrupt_flag(); }
 
 int run_app(int argc, char** argv, const std::string& name, const std::string& description,
             const AppExtension& extension) {
