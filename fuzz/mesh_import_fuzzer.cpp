@@ -1,29 +1,33 @@
 // libFuzzer target: a mesh file of any content, in any of the formats we name, must be imported
 // or refused with an InputError. The import runs in the sandbox (scene/sandbox.hpp), so an
 // importer's own crash or hang becomes an error message; this target checks that it does.
-#include <unistd.h>
-
+//
+// The sandbox's child is a fork of this process, so when the importer crashes there,
+// libFuzzer's crash handler runs in the child: it writes a crash-* file, but the child's stderr
+// is /dev/null and this process goes on as if nothing happened. scripts/fuzz.sh therefore
+// counts the files, not the exit code. To see the stack of such a crash, replay the file with
+// RAYSTEP_FUZZ_IN_PROCESS=1, which imports without the sandbox.
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
-#include <string>
+#include <cstdlib>
 
 #include "core/error.hpp"
+#include "fuzz_input_file.hpp"
 #include "scene/mesh_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
   // The first byte picks the format (assimp chooses its reader by the extension).
   static const char* kExtensions[] = {".obj", ".ply", ".off", ".stl", ".3ds"};
-  const std::string path = "/tmp/raystep-fuzz-" + std::to_string(::getpid()) + kExtensions[data[0] % 5];
-  {
-    std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
-  }
+  static const bool in_process = std::getenv("RAYSTEP_FUZZ_IN_PROCESS") != nullptr;
+  const raystep::fuzz::FuzzInputFile file(data + 1, size - 1, kExtensions[data[0] % 5]);
   try {
-    (void)raystep::import_mesh(path, 100000, 5);
+    if (in_process) {
+      (void)raystep::import_mesh_in_process(file.path(), 100000);
+    } else {
+      (void)raystep::import_mesh(file.path(), 100000, 5);
+    }
   } catch (const raystep::InputError&) {
   }
-  ::unlink(path.c_str());
   return 0;
 }
