@@ -1,0 +1,49 @@
+// libFuzzer target: a texture file of any content must be loaded or refused with an InputError,
+// as the scene loader does it (read_image with the engine's size limit, core/image.hpp), and a
+// loaded texture must then be sampled by both filters (shading/texture.hpp) without a crash:
+// the nearest filter reads the loaded texels, the mipmap filter reads the file again through
+// OpenImageIO's texture system and builds its MIP levels.
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+
+#include "core/error.hpp"
+#include "fuzz_input_file.hpp"
+#include "scene/limits.hpp"
+#include "scene/scene.hpp"
+#include "shading/texture.hpp"
+
+namespace {
+
+// The first byte picks the extension, and with it the reader OpenImageIO tries first: the
+// formats a student is likely to paint a texture in, and a few it reads that are less common.
+const char* const kExtensions[] = {".png", ".jpg", ".tif", ".exr", ".hdr", ".bmp",  ".tga", ".ppm",
+                                   ".pfm", ".gif", ".psd", ".dds", ".sgi", ".webp", ".ico", ".pgm"};
+constexpr size_t kFormats = sizeof kExtensions / sizeof kExtensions[0];
+
+// Texture coordinates of the kinds a mesh gives: inside [0, 1], on its edges, outside (the
+// texture repeats) and negative.
+const raystep::Vec2 kCoordinates[] = {
+    {0.5, 0.5}, {0.0, 0.0}, {1.0, 1.0}, {-0.25, 3.75}, {1e6, -1e6}};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size < 1) return 0;
+  const raystep::fuzz::FuzzInputFile file(data + 1, size - 1, kExtensions[data[0] % kFormats]);
+  raystep::Scene scene;
+  try {
+    scene.textures.push_back(
+        {file.path(), raystep::read_image(file.path(), raystep::limits::kMaxTextureSide)});
+  } catch (const raystep::InputError&) {
+    return 0;  // the expected answer to a broken file
+  }
+  for (auto filter : {raystep::TextureFilter::nearest, raystep::TextureFilter::mipmap}) {
+    const raystep::TextureSampler sampler(scene, filter);
+    for (const auto& uv : kCoordinates) {
+      (void)sampler.sample(0, uv, 0.01);
+      (void)sampler.nearest_texel(0, uv);
+    }
+  }
+  return 0;
+}
