@@ -1,7 +1,14 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS (default 60).
-# Seeds: the project's scenes, lessons and broken inputs. A crash is saved by libFuzzer as
-# crash-* in fuzz/findings/; turn it into a case in tests/bad-inputs/ with its expected error.
+# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS (default 60),
+# one after the other. Seeds: the project's scenes, lessons and broken inputs, fuzz/seeds/, and
+# inputs made here (images by oiiotool, triangles by fuzz/make_bvh_seeds.py, deep nesting).
+#
+# A finding is a file libFuzzer writes into fuzz/findings/ as TARGET-crash-*, -leak-*,
+# -timeout-* or -oom-*. The script fails when any target wrote one during this run, or exited
+# with an error. The exit code alone is not enough: the mesh importer runs in a forked child
+# (engine/scene/sandbox.cpp), where libFuzzer's crash handler writes the file but the parent
+# fuzzer carries on and exits 0. Turn a finding into a case in tests/bad-inputs/ with its
+# expected error once it is fixed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -10,27 +17,85 @@ seconds=${1:-60}
 cmake --build --preset fuzz
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/scenes" "$work/meshes" fuzz/findings
-cp scenes/*.json lessons/*/scene.json tests/bad-inputs/*.json "$work/scenes/" 2>/dev/null || true
-# Mesh seeds: the first byte picks the format (0 obj, 1 ply, 2 off, 3 stl, 4 3ds).
+mkdir -p fuzz/findings
+
+# "[[[...]]]", nested $1 levels: deeper than any recursive reader or printer can go on its stack.
+deep_array() {
+  head -c "$1" /dev/zero | tr '\0' '['
+  head -c "$1" /dev/zero | tr '\0' ']'
+}
+
+# Scene loader: every scene we have, and one whose camera is nested 60,000 levels deep.
+mkdir -p "$work/scene-loader"
+cp scenes/*.json tests/bad-inputs/*.json fuzz/seeds/*.json "$work/scene-loader/"
+for f in lessons/*/scene.json; do cp "$f" "$work/scene-loader/$(basename "$(dirname "$f")").json"; done
+{ printf '{"format": "raystep-scene", "version": 1, "camera": '; deep_array 60000; printf '}'; } \
+  > "$work/scene-loader/deep-nesting.json"
+
+# Mesh import: the first byte picks the format (0 obj, 1 ply, 2 off, 3 stl, 4 3ds).
+mkdir -p "$work/mesh-import"
 i=0
 for f in tests/bad-inputs/meshes/*; do
   case "$f" in *.obj) b='\x00';; *.ply) b='\x01';; *.off) b='\x02';; *.stl) b='\x03';; *) b='\x04';; esac
-  { printf "$b"; cat "$f"; } > "$work/meshes/seed$i"; i=$((i + 1))
+  { printf "$b"; cat "$f"; } > "$work/mesh-import/seed$i"; i=$((i + 1))
 done
-printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$work/meshes/tri.obj"
-printf '\x02OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/meshes/tri.off"
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
-status=0
-for target in scene-loader mesh-import; do
-  corpus="$work/scenes"; [ "$target" = mesh-import ] && corpus="$work/meshes"
+printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$work/mesh-import/tri.obj"
+printf '\x02OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/mesh-import/tri.off"
+
+# Ray-tree reader: small trees written by raystep trace, and one nested 60,000 levels deep.
+mkdir -p "$work/ray-tree-reader"
+cp fuzz/seeds/ray-tree/*.json "$work/ray-tree-reader/"
+{ printf '{"format": "raystep-ray-tree", "version": 1, "scene": '; deep_array 60000; printf '}'; } \
+  > "$work/ray-tree-reader/deep-nesting.json"
+
+# Texture load: a 4 x 4 image in each format, the first byte its index in kExtensions
+# (fuzz/texture_load_fuzzer.cpp). oiiotool cannot write every format; those start unseeded.
+mkdir -p "$work/texture-load"
+formats=(png jpg tif exr hdr bmp tga ppm pfm gif psd dds sgi webp ico pgm)
+for i in "${!formats[@]}"; do
+  image="$work/seed.${formats[$i]}"
+  if oiiotool --pattern checker:width=2:height=2 4x4 3 -o "$image" 2>/dev/null; then
+    { printf "\\x$(printf '%02x' "$i")"; cat "$image"; } > "$work/texture-load/${formats[$i]}"
+  fi
+  rm -f "$image"
+done
+
+# BVH build: small scenes in each of the encodings the target reads.
+python3 fuzz/make_bvh_seeds.py "$work/bvh-build"
+
+# Options beyond each target's seeds and time: the two JSON readers must take inputs large
+# enough for the deep-nesting seeds (libFuzzer's default cap is near 4 KB).
+declare -A extra=([scene-loader]="-max_len=200000" [ray-tree-reader]="-max_len=200000")
+
+# As in scripts/test-asan.sh: leak checking is off (TBB's and OpenImageIO's process-lifetime
+# caches), and so is new_delete_type_mismatch (OpenImageIO 2.4's own TextureSystem::destroy
+# deletes its object through the abstract base, inside libOpenImageIO).
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:new_delete_type_mismatch=0
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+failed=()
+for target in scene-loader mesh-import ray-tree-reader texture-load bvh-build; do
   echo "fuzz: $target for ${seconds}s"
-  ./build-fuzz/bin/fuzz-$target "$corpus" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
-    -artifact_prefix=fuzz/findings/$target- -print_final_stats=1 2>"$work/$target.log" || status=1
-  grep -E "stat::number_of_executed_units|ERROR|SUMMARY" "$work/$target.log" || true
+  log=fuzz/findings/$target.log
+  started="$work/$target.started"
+  touch "$started"
+  code=0
+  # shellcheck disable=SC2086  # ${extra[...]} is a list of options
+  ./build-fuzz/bin/fuzz-$target "$work/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
+    ${extra[$target]:-} -artifact_prefix="fuzz/findings/$target-" -print_final_stats=1 2>"$log" || code=$?
+  grep -E "stat::number_of_executed_units|DONE|ERROR|SUMMARY" "$log" || true
+  mapfile -t found < <(find fuzz/findings -maxdepth 1 -type f -newer "$started" \
+    \( -name "$target-crash-*" -o -name "$target-leak-*" -o -name "$target-timeout-*" -o -name "$target-oom-*" \) | sort)
+  if [ ${#found[@]} -gt 0 ] || [ "$code" -ne 0 ]; then
+    echo "fuzz: $target: ${#found[@]} finding(s), exit code $code, log $log" >&2
+    printf '  %s\n' "${found[@]:0:5}" >&2
+    [ ${#found[@]} -gt 5 ] && echo "  ... and $(( ${#found[@]} - 5 )) more" >&2
+    failed+=("$target")
+  fi
 done
-if [ $status -ne 0 ]; then
-  echo "fuzz: a target failed; see fuzz/findings/" >&2
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: findings in: ${failed[*]}. Replay one with ./build-fuzz/bin/fuzz-TARGET FILE" \
+    "(mesh-import: with RAYSTEP_FUZZ_IN_PROCESS=1 to see the importer's stack)." >&2
   exit 1
 fi
 echo "fuzz: no findings"
