@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/json_text_check.hpp"
 #include "core/text_position.hpp"
 #include "scene/json_reader.hpp"  // describe_json, json_pointer_token: the engine's wording
 
@@ -354,6 +355,9 @@ void check_sample(const Value& rays_value, const Sample& s, const TreeFile& t) {
 }  // namespace
 
 TreeFile parse_tree(const std::string& text, const std::string& file) {
+  // The same text checks as for scenes: nesting, NUL bytes, encoding, duplicate names and
+  // numbers beyond a double, each at its line and column.
+  check_json_text(text, file, kMaxTreeJsonDepth);
   json doc;
   try {
     doc = json::parse(text);
@@ -362,6 +366,9 @@ TreeFile parse_tree(const std::string& text, const std::string& file) {
     const auto at = what.find("syntax error");
     throw InputError(file, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1),
                      "valid JSON (a ray tree)", at == std::string::npos ? what : what.substr(at));
+  } catch (const json::exception& e) {
+    // Anything else the parser can throw (a number out of range) is still an input error.
+    throw InputError(file, "", "valid JSON (a ray tree)", e.what());
   }
   const Value root(doc, "", file);
   if (!doc.is_object()) root.fail("a JSON object (a ray tree written by `raystep trace`)");

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "core/json_text_check.hpp"
 
 namespace raystep::student {
 
@@ -14,9 +16,13 @@ namespace {
 using Json = nlohmann::ordered_json;  // keeps the fields in the file's order
 
 Json read_tree(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "a ray-tree file", "a file that cannot be opened");
-  Json j = Json::parse(in, nullptr, false);
+  std::stringstream text;
+  text << in.rdbuf();
+  // first_difference() walks the two trees recursively: bound their depth first.
+  check_json_text(text.str(), path, kMaxTreeJsonDepth);
+  Json j = Json::parse(text.str(), nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("pixels") || !j["pixels"].is_array()) {
     throw InputError(path, "/pixels", "a ray tree written by raystep trace", "something else");
   }

@@ -13,6 +13,14 @@ std::string compose(const std::string& file, const std::string& place,
 }
 }  // namespace
 
+std::string excerpt(const std::string& text, size_t max_chars) {
+  if (text.size() <= max_chars) return text;
+  // Cut before a UTF-8 continuation byte, never inside a character.
+  size_t cut = max_chars;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+  return text.substr(0, cut) + "... (" + std::to_string(text.size()) + " bytes)";
+}
+
 InputError::InputError(std::string file, std::string place, std::string expected,
                        std::string found)
     : std::runtime_error(compose(file, place, expected, found)),

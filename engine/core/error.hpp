@@ -19,4 +19,8 @@ class InputError : public std::runtime_error {
   std::string file_, place_, expected_, found_;
 };
 
+// A piece of the input as a message shows it: whole when short, else its first max_chars bytes
+// and its length, so a 50 MB member name makes a one-line message, not a 50 MB one.
+std::string excerpt(const std::string& text, size_t max_chars = 40);
+
 }  // namespace raystep

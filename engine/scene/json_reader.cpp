@@ -25,8 +25,37 @@ std::string json_pointer_token(const std::string& key) {
   return out;
 }
 
+namespace {
+// A value written out as JSON, but never more than about `budget` characters and 4 levels deep:
+// the value may be as large or as deep as the file, and a message must stay one short line.
+void write_short(const nlohmann::json& v, std::string& out, size_t budget, int depth) {
+  if (out.size() >= budget) return;
+  if (v.is_array() || v.is_object()) {
+    if (depth >= 4) {
+      out += v.is_array() ? "[...]" : "{...}";
+      return;
+    }
+    out += v.is_array() ? '[' : '{';
+    bool first = true;
+    for (auto it = v.begin(); it != v.end() && out.size() < budget; ++it) {
+      if (!first) out += ',';
+      first = false;
+      if (v.is_object()) out += "\"" + excerpt(it.key(), budget) + "\":";
+      write_short(*it, out, budget, depth + 1);
+    }
+    out += v.is_array() ? ']' : '}';
+    return;
+  }
+  // A scalar: strings are cut short before they are escaped by dump().
+  out += v.is_string() ? nlohmann::json(excerpt(v.get_ref<const std::string&>(), budget))
+                             .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+                       : v.dump();
+}
+}  // namespace
+
 std::string describe_json(const nlohmann::json& v) {
-  std::string text = v.dump();
+  std::string text;
+  write_short(v, text, 40, 0);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   switch (v.type()) {
     case nlohmann::json::value_t::null: return "null";
@@ -87,8 +116,9 @@ void JsonReader::warn_unknown(std::initializer_list<const char*> known) const {
     bool ok = false;
     for (const char* k : known) ok = ok || it.key() == k;
     if (!ok) {
-      warnings_->push_back(file_ + ": at " + pointer_ + "/" + json_pointer_token(it.key()) +
-                           ": unknown field \"" + it.key() + "\" ignored");
+      const std::string name = excerpt(it.key());
+      warnings_->push_back(file_ + ": at " + pointer_ + "/" + json_pointer_token(name) +
+                           ": unknown field \"" + name + "\" ignored");
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/json_text_check.hpp"
 #include "core/text_position.hpp"
 #include "core/temp_file.hpp"
 #include "scene/json_reader.hpp"
@@ -273,7 +274,7 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   o.material = mat.non_empty_string();
   if (!materials.count(o.material)) mat.fail("the name of a material in /materials");
   auto check_name = [&](const JsonReader& at, const std::string& name) {
-    if (!materials.count(name)) at.fail("the name of a material in /materials", "\"" + name + "\"");
+    if (!materials.count(name)) at.fail("the name of a material in /materials", "\"" + excerpt(name) + "\"");
   };
   if (auto* shape = std::get_if<Shape>(&o.geometry)) {
     if (auto* p = std::get_if<PlaneShape>(shape); p && !p->checker_material.empty()) {
@@ -298,12 +299,15 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
 
 SceneDescription parse_scene_description(const std::string& text, const std::string& file,
                                          std::vector<std::string>* warnings) {
+  // Depth, duplicate names, NUL bytes, encoding and huge numbers are found in the text first,
+  // each at its own line and column (core/json_text_check.hpp).
+  check_json_text(text, file, kMaxSceneJsonDepth);
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::out_of_range& e) {
-    // A number too large for a double, such as 1e400: nlohmann names the literal, not its
-    // place, so find the literal in the text to give its line and column.
+    // A number too large for a double: check_json_text has found it already, at its place;
+    // this is the fallback, should the parser ever disagree with it about a number.
     const std::string what = e.what();
     const auto q1 = what.find('\''), q2 = what.rfind('\'');
     const std::string literal = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
