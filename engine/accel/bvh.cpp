@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -61,6 +62,10 @@ struct Box {
   }
 };
 
+// Centroids are clamped to this, so that lo + hi stays a finite float however large the
+// coordinates (a box may reach to infinity: see round_down).
+constexpr float kCentroidLimit = std::numeric_limits<float>::max() / 4;
+
 // One triangle during the build: its box (rounded outwards from the double corners) and its
 // scene index. The centroid is taken as lo + hi (twice the centre: only order matters).
 struct Prim {
@@ -68,15 +73,25 @@ struct Prim {
   uint32_t id;
   glm::vec3 hi;
   uint32_t pad;
-  glm::vec3 c2() const { return lo + hi; }
+  glm::vec3 c2() const {
+    return glm::clamp(lo, -kCentroidLimit, kCentroidLimit) + glm::clamp(hi, -kCentroidLimit, kCentroidLimit);
+  }
 };
 
+// A double beyond the float range becomes the float infinity on its side, chosen here: the
+// plain conversion of such a double is undefined behaviour.
 float round_down(double x) {
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  if (x > kFloatMax) return std::numeric_limits<float>::max();
+  if (x < -kFloatMax) return -kInf;
   float f = static_cast<float>(x);
   if (static_cast<double>(f) > x) f = std::nextafter(f, -kInf);
   return f;
 }
 float round_up(double x) {
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  if (x > kFloatMax) return kInf;
+  if (x < -kFloatMax) return -std::numeric_limits<float>::max();
   float f = static_cast<float>(x);
   if (static_cast<double>(f) < x) f = std::nextafter(f, kInf);
   return f;
@@ -158,8 +173,10 @@ class Splitter {
       const float extent = t.cbox.hi[k] - clo[k];
       scale[k] = extent > 0.0f ? bins_n * (1.0f - 1e-6f) / extent : 0.0f;
     }
+    // Clamped before the conversion to int, which must never see a value out of its range.
     auto bin_of = [&](const Prim& p, int k) {
-      return std::min(bins_n - 1, static_cast<int>((p.c2()[k] - clo[k]) * scale[k]));
+      const float f = (p.c2()[k] - clo[k]) * scale[k];
+      return f > 0.0f ? static_cast<int>(std::min(f, float(bins_n - 1))) : 0;
     };
     for (uint32_t i = t.begin; i < t.end; ++i) {
       const Prim& p = prims_[i];
