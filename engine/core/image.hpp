@@ -1,6 +1,7 @@
 #pragma once
 // An image is a grid of linear RGB values, row 0 at the top (docs/camera.md). Files are read
 // and written through OpenImageIO, so every format it knows works, chosen by the extension.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,14 @@ class Image {
 // Throws InputError naming the file on failure.
 void write_image(const std::string& path, const Image& image);
 
-// Reads any image OpenImageIO knows as linear RGB (grey is copied to all three channels,
-// alpha dropped). Throws InputError naming the file when it cannot, or when a side is above
-// max_side -- checked from the file's header, before any pixel memory is allocated.
-Image read_image(const std::string& path, int max_side = 1 << 30);
+// Reads an image as linear RGB (grey is copied to all three channels, alpha dropped). The
+// file must be a regular file (core/input_file.hpp); its format is recognised by its first
+// bytes (PNG, JPEG, TIFF, OpenEXR, BMP, HDR, PNM, GIF, WebP; Targa by its extension) and read
+// by that format's reader only. Before any pixel memory is allocated, the header is checked:
+// each side at most `max_side`, the pixels as stored (width x height x channels x bytes per
+// channel) at most `max_bytes`, and, for formats whose compression has a known best ratio,
+// no more than a file of its size can hold. Throws InputError naming the file otherwise.
+Image read_image(const std::string& path, int max_side = 1 << 30, int64_t max_bytes = int64_t{1} << 40);
 
 // True when OpenImageIO has a writer for the extension of `path`.
 bool can_write_image(const std::string& path);

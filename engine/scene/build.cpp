@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <new>
 #include <set>
 
 #include "core/error.hpp"
@@ -83,12 +84,17 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
       auto it = texture_index.find(path);
       if (it == texture_index.end()) {
         Image image;
+        const std::string at = "/materials/" + std::to_string(i) + "/texture";
         try {
-          image = read_image(path, limits::kMaxTextureSide);  // the limit checked before reading
+          // The limits are checked from the file's header, before the pixels are read.
+          image = read_image(path, limits::kMaxTextureSide, limits::kMaxTextureBytes);
         } catch (const InputError& e) {
-          throw InputError(d.file, "/materials/" + std::to_string(i) + "/texture",
-                           e.expected().rfind("an image of at most", 0) == 0 ? e.expected() : "a readable texture image",
-                           "'" + path + "': " + e.found());
+          throw InputError(d.file, at, e.expected(),
+                           "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " + e.found());
+        } catch (const std::bad_alloc&) {
+          throw InputError(d.file, at, "a texture that fits in memory (at most " +
+                                           std::to_string(limits::kMaxTextureSide) + " texels a side)",
+                           "'" + path + "': out of memory while reading it");
         }
         scene.textures.push_back({path, std::move(image)});
         it = texture_index.emplace(path, int(scene.textures.size() - 1)).first;
@@ -132,6 +138,11 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
         throw InputError(d.file, place + "/mesh/file", e.expected(),
                          "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " +
                              e.found());
+      } catch (const std::bad_alloc&) {
+        throw InputError(d.file, place + "/mesh/file",
+                         "a mesh that fits in memory (at most " + std::to_string(limits::kMaxTriangles) +
+                             " triangles in the scene)",
+                         "'" + path + "': out of memory while loading it");
       }
     } else if (const auto* s = std::get_if<Shape>(&od.geometry)) {
       mesh = make_shape_mesh(*s);

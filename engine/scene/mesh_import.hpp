@@ -8,12 +8,16 @@
 
 namespace raystep {
 
-// Throws InputError naming the file when it cannot be read, holds no triangles, has more than
-// `max_triangles`, or has a non-finite vertex.
+// Throws InputError naming the file when it is not a regular file of at most
+// limits::kMaxMeshFileBytes (core/input_file.hpp), cannot be read, holds no triangles or more
+// than `max_triangles`, or has a position, normal or texture coordinate that is not finite or
+// is outside the limits of a scene file (docs/scene-format.md, "Limits"). The counts are
+// checked from the file by our own code before assimp runs (scene/mesh_file_check.hpp).
 //
 // assimp is run in a child process (scene/sandbox.hpp): on some broken files it loops forever
 // or aborts on an internal assertion (a truncated PLY header, an OFF file whose counts lie),
-// and a teaching tool must answer a broken file with a message, not a hang or a crash.
+// and a teaching tool must answer a broken file with a message, not a hang or a crash. It may
+// take `timeout_seconds`, and one second more for each 4 MiB of the file.
 Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds = 60);
 
 // The same in this process, with no protection: for tests of the import itself.

@@ -3,88 +3,187 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <new>
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/interrupt.hpp"
+#include "scene/limits.hpp"
 
 namespace raystep {
 
 namespace {
 
-// The message format: one byte of kind ('M' mesh, 'E' error), then the fields, in order.
-void put(std::string& out, const void* data, size_t n) { out.append(static_cast<const char*>(data), n); }
+// ---- The child's side: one byte of kind ('M' mesh, 'E' error), then the fields, in order.
+// The mesh is written straight from its arrays: a copy of it in a message would double the
+// child's memory at the largest meshes.
+
+void write_all(int fd, const void* data, size_t n) {
+  const char* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t done = ::write(fd, p, n);
+    if (done < 0 && errno == EINTR) continue;
+    if (done <= 0) return;  // the parent has gone: nobody to tell
+    p += done;
+    n -= static_cast<size_t>(done);
+  }
+}
 template <class T>
-void put(std::string& out, const T& v) { put(out, &v, sizeof v); }
-void put_string(std::string& out, const std::string& s) {
-  put(out, uint64_t(s.size()));
-  put(out, s.data(), s.size());
+void write_value(int fd, const T& v) { write_all(fd, &v, sizeof v); }
+void write_string(int fd, const std::string& s) {
+  write_value(fd, uint64_t(s.size()));
+  write_all(fd, s.data(), s.size());
 }
 
-struct Reader {
-  const std::string& in;
-  size_t at = 0;
-  bool ok = true;
-  void get(void* data, size_t n) {
-    if (at + n > in.size()) {
-      ok = false;
-      return;
+void send(int fd, const Mesh& m) {
+  write_value(fd, 'M');
+  write_value(fd, uint64_t(m.vertices.size()));
+  write_all(fd, m.vertices.data(), m.vertices.size() * sizeof(Vertex));
+  write_value(fd, uint64_t(m.triangles.size()));
+  write_all(fd, m.triangles.data(), m.triangles.size() * sizeof(m.triangles[0]));
+  write_value(fd, uint8_t(m.has_normals));
+}
+
+void send(int fd, const InputError& e) {
+  write_value(fd, 'E');
+  write_string(fd, e.place());
+  write_string(fd, e.expected());
+  write_string(fd, e.found());
+}
+
+// The child's address space may grow by `budget` beyond what it inherited. RLIMIT_AS counts
+// address space, and the parent's (shared, copy-on-write) is in it, so that is added first.
+void limit_memory(int64_t budget) {
+  long pages = 0;
+  if (FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  const rlim_t limit = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE)) +
+                       static_cast<rlim_t>(budget);
+  const rlimit r{limit, limit};
+  ::setrlimit(RLIMIT_AS, &r);
+}
+
+std::string memory_words(int64_t budget) {
+  return "its memory limit of " + byte_count_words(budget) + " (scene/sandbox.hpp)";
+}
+
+[[noreturn]] void run_child(int fd, const std::string& path, const std::function<Mesh()>& import,
+                            int64_t memory_bytes) {
+  // Quiet (importers print their own complaints), limited, and gone at the end without
+  // running the parent's exit handlers.
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) {
+    ::dup2(null, STDOUT_FILENO);
+    ::dup2(null, STDERR_FILENO);
+  }
+  limit_memory(memory_bytes);
+  try {
+    send(fd, import());
+  } catch (const InputError& e) {
+    send(fd, e);
+  } catch (const std::bad_alloc&) {
+    send(fd, InputError(path, "", "a mesh the importer can load within " + memory_words(memory_bytes),
+                        "more memory than that"));
+  } catch (const std::exception& e) {
+    send(fd, InputError(path, "", "a mesh the importer can read", e.what()));
+  }
+  ::close(fd);
+  ::_exit(0);
+}
+
+// ---- The parent's side ------------------------------------------------------------------
+
+enum class Stop { timed_out, interrupted };
+
+// Reads exactly what the child sends, waiting at most until the deadline, and looking at the
+// interrupt flag at least every 100 ms (a Ctrl-C also cuts poll short).
+struct PipeReader {
+  int fd;
+  std::chrono::steady_clock::time_point deadline;
+
+  // False when the child closed the pipe first. Throws Stop.
+  bool read(void* data, size_t n) {
+    char* p = static_cast<char*>(data);
+    while (n > 0) {
+      if (interrupt_requested()) throw Stop::interrupted;
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                            deadline - std::chrono::steady_clock::now()).count();
+      if (left <= 0) throw Stop::timed_out;
+      pollfd pfd{fd, POLLIN, 0};
+      const int ready = ::poll(&pfd, 1, static_cast<int>(std::min<int64_t>(left, 100)));
+      if (ready <= 0) continue;  // a signal or no data yet: look at the flag and the clock again
+      const ssize_t got = ::read(fd, p, n);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) return false;
+      p += got;
+      n -= static_cast<size_t>(got);
     }
-    std::memcpy(data, in.data() + at, n);
-    at += n;
+    return true;
   }
   template <class T>
-  T get() {
-    T v{};
-    get(&v, sizeof v);
-    return v;
-  }
-  std::string get_string() {
-    const auto n = get<uint64_t>();
-    if (!ok || n > in.size() - at) {
-      ok = false;
-      return {};
-    }
-    std::string s = in.substr(at, n);
-    at += n;
-    return s;
+  bool read(T& v) { return read(&v, sizeof v); }
+  bool read(std::string& s) {
+    uint64_t n = 0;
+    if (!read(n) || n > (1u << 16)) return false;  // no message field is that long
+    s.resize(n);
+    return read(s.data(), n);
   }
 };
 
-std::string encode(const Mesh& m) {
-  std::string out = "M";
-  put(out, uint64_t(m.vertices.size()));
-  put(out, m.vertices.data(), m.vertices.size() * sizeof(Vertex));
-  put(out, uint64_t(m.triangles.size()));
-  put(out, m.triangles.data(), m.triangles.size() * sizeof(m.triangles[0]));
-  put(out, uint8_t(m.has_normals));
-  return out;
-}
+// The child's answer: a mesh, or the parts of its InputError; nothing if it stopped short.
+struct Answer {
+  std::optional<Mesh> mesh;
+  std::optional<InputError> error;
+};
 
-std::string encode(const InputError& e) {
-  std::string out = "E";
-  put_string(out, e.place());
-  put_string(out, e.expected());
-  put_string(out, e.found());
-  return out;
-}
-
-void write_all(int fd, const std::string& data) {
-  size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n <= 0) return;
-    done += static_cast<size_t>(n);
+Answer receive(PipeReader& pipe, const std::string& path) {
+  Answer a;
+  char kind = 0;
+  if (!pipe.read(kind)) return a;
+  if (kind == 'E') {
+    std::string place, expected, found;
+    if (pipe.read(place) && pipe.read(expected) && pipe.read(found)) a.error.emplace(path, place, expected, found);
+    return a;
   }
+  // Counts beyond the limits cannot come from a sound child: they are not allocated.
+  const auto max_triangles = static_cast<uint64_t>(limits::kMaxTriangles);
+  Mesh m;
+  uint64_t nv = 0, nt = 0;
+  uint8_t normals = 0;
+  if (kind != 'M' || !pipe.read(nv) || nv > 3 * max_triangles) return a;
+  m.vertices.resize(nv);
+  if (!pipe.read(m.vertices.data(), nv * sizeof(Vertex)) || !pipe.read(nt) || nt > max_triangles) return a;
+  m.triangles.resize(nt);
+  if (!pipe.read(m.triangles.data(), nt * sizeof(m.triangles[0])) || !pipe.read(normals)) return a;
+  m.has_normals = normals != 0;
+  a.mesh = std::move(m);
+  return a;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
 }
 
 }  // namespace
 
-Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import, int timeout_seconds) {
+Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import, int timeout_seconds,
+                   int64_t memory_bytes) {
   int fds[2];
   if (::pipe(fds) != 0) return import();  // no pipe: import here, unprotected
   const pid_t pid = ::fork();
@@ -94,83 +193,40 @@ Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import,
     return import();
   }
   if (pid == 0) {
-    // The child: quiet (importers print their own complaints), import, report, leave at once
-    // without running the parent's exit handlers.
     ::close(fds[0]);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (null >= 0) {
-      ::dup2(null, STDOUT_FILENO);
-      ::dup2(null, STDERR_FILENO);
-    }
-    std::string message;
-    try {
-      message = encode(import());
-    } catch (const InputError& e) {
-      message = encode(e);
-    } catch (const std::exception& e) {
-      message = encode(InputError(path, "", "a mesh the importer can read", e.what()));
-    }
-    write_all(fds[1], message);
-    ::close(fds[1]);
-    ::_exit(0);
+    run_child(fds[1], path, import, memory_bytes);
   }
-
   ::close(fds[1]);
-  std::string data;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_seconds);
-  bool timed_out = false;
-  char buffer[1 << 16];
-  for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
-    if (left <= 0) {
-      timed_out = true;
-      break;
+
+  PipeReader pipe{fds[0], std::chrono::steady_clock::now() + std::chrono::seconds(timeout_seconds)};
+  const std::string expected = "a mesh the importer can read";
+  Answer answer;
+  try {
+    answer = receive(pipe, path);
+  } catch (...) {
+    // Out of time, Ctrl-C, or out of memory here: the child is stopped before we go.
+    ::close(fds[0]);
+    ::kill(pid, SIGKILL);
+    wait_for(pid);
+    try {
+      throw;
+    } catch (Stop stop) {
+      if (stop == Stop::interrupted) throw InputError(path, "", expected, "interrupted");
+      throw InputError(path, "", expected,
+                       "the importer did not finish within " + std::to_string(timeout_seconds) + " s");
     }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, static_cast<int>(left));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) continue;
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;  // the child closed its end
-    data.append(buffer, static_cast<size_t>(n));
   }
   ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (timed_out) {
-    throw InputError(path, "", "a mesh the importer can read",
-                     "the importer did not finish within " + std::to_string(timeout_seconds) + " s");
-  }
+  const int status = wait_for(pid);
   if (WIFSIGNALED(status)) {
-    throw InputError(path, "", "a mesh the importer can read",
-                     std::string("the importer crashed on it (") + strsignal(WTERMSIG(status)) + ")");
+    // A C library that finds no memory often dies of it rather than saying so.
+    throw InputError(path, "", expected,
+                     std::string("the importer crashed on it (") + strsignal(WTERMSIG(status)) +
+                         "; " + memory_words(memory_bytes) + " may have been reached)");
   }
-
-  Reader r{data};
-  const char kind = r.get<char>();
-  if (r.ok && kind == 'E') {
-    std::string place = r.get_string(), expected = r.get_string(), found = r.get_string();
-    if (r.ok) throw InputError(path, place, expected, found);
-  }
-  if (r.ok && kind == 'M') {
-    Mesh m;
-    const auto nv = r.get<uint64_t>();
-    if (r.ok && nv <= (data.size() - r.at) / sizeof(Vertex)) {
-      m.vertices.resize(nv);
-      r.get(m.vertices.data(), nv * sizeof(Vertex));
-      const auto nt = r.get<uint64_t>();
-      if (r.ok && nt <= (data.size() - r.at) / sizeof(m.triangles[0])) {
-        m.triangles.resize(nt);
-        r.get(m.triangles.data(), nt * sizeof(m.triangles[0]));
-        m.has_normals = r.get<uint8_t>() != 0;
-        if (r.ok) return m;
-      }
-    }
-  }
-  throw InputError(path, "", "a mesh the importer can read", "the importer stopped without an answer");
+  if (answer.error) throw *answer.error;
+  if (answer.mesh) return std::move(*answer.mesh);
+  throw InputError(path, "", expected, "the importer stopped without an answer");
 }
 
 }  // namespace raystep

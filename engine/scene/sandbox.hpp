@@ -1,7 +1,9 @@
 #pragma once
-// Runs a mesh import in a child process, so that a third-party importer that crashes or hangs
-// on a broken file cannot take raystep down with it. The child sends the mesh (or its
-// InputError) back through a pipe; the parent waits at most a fixed time.
+// Runs a mesh import in a child process, so that a third-party importer that crashes, hangs
+// or swallows memory on a broken file cannot take raystep (or the machine) down with it. The
+// child sends the mesh (or its InputError) back through a pipe; the parent waits at most a
+// fixed time, and stops at once on Ctrl-C (core/interrupt.hpp).
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -11,9 +13,16 @@ namespace raystep {
 
 constexpr int kImportTimeoutSeconds = 60;
 
+// The memory the child may take beyond what raystep had when it started it (RLIMIT_AS).
+// Measured: the worst 20 M-triangle OBJ (no corner shared, each with its own uv and normal)
+// needs about 9 GiB in the importer; a 24 GB machine has room for that and for raystep.
+constexpr int64_t kImportMemoryBytes = int64_t{12} << 30;  // 12 GiB
+
 // `import` runs in the child. Throws InputError naming `path` when the child throws one, dies
-// (a signal), or does not finish in time.
+// (a signal), runs out of its memory, does not finish in time, or Ctrl-C is pressed (found
+// "interrupted"; the command line then exits with 130).
 Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import,
-                   int timeout_seconds = kImportTimeoutSeconds);
+                   int timeout_seconds = kImportTimeoutSeconds,
+                   int64_t memory_bytes = kImportMemoryBytes);
 
 }  // namespace raystep

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text_check.hpp"
 #include "core/text_position.hpp"
 #include "core/temp_file.hpp"
@@ -363,13 +364,16 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
 
 SceneDescription load_scene_description(const std::string& path,
                                         std::vector<std::string>* warnings) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "a scene file", "a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a readable scene file", "no such file or no permission");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_scene_description(buffer.str(), path, warnings);
+  // Only a regular file, and one of a bounded size (core/input_file.hpp). Running out of
+  // memory while parsing a file within that size still ends as a message naming the file.
+  const InputFile file(path, "a scene file", limits::kMaxSceneFileBytes);
+  try {
+    return parse_scene_description(file.read_all(), path, warnings);
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "a scene that fits in memory (files up to " +
+                                   byte_count_words(limits::kMaxSceneFileBytes) + ")",
+                     "out of memory while reading a file of " + byte_count_words(file.size()));
+  }
 }
 
 // ---- writing -------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 #include <OpenImageIO/texture.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "plugins/plug_ins.hpp"
@@ -36,9 +37,21 @@ std::pair<int, int> nearest_texel_of(int width, int height, const Vec2& uv) {
   return {x, y};
 }
 
+namespace {
+// Texture coordinates are checked when a scene is loaded (finite, within +-1e6), so a
+// non-finite one here means a bug upstream, or a plug-in's interpolation gone wrong. One
+// comparison a lookup keeps it from becoming a texel index out of the image (a crash with
+// nearest) or a NaN pixel (mipmap): such a point gets the texture's corner, (0, 0).
+Vec2 finite_or_origin(const Vec2& uv) {
+  return std::isfinite(uv.x + uv.y) ? uv : Vec2(0.0);
+}
+}  // namespace
+
 std::pair<int, int> TextureSampler::nearest_texel(int texture, const Vec2& uv) const {
   const Image& img = scene_.textures[texture].image;
-  return plugged::nearest_texel(img.width(), img.height(), uv);
+  const auto [x, y] = plugged::nearest_texel(img.width(), img.height(), finite_or_origin(uv));
+  // A plug-in's nearest_texel may answer out of the image; the engine must not read there.
+  return {std::clamp(x, 0, img.width() - 1), std::clamp(y, 0, img.height() - 1)};
 }
 
 Color TextureSampler::sample(int texture, const Vec2& uv, double footprint) const {
@@ -50,8 +63,9 @@ Color TextureSampler::sample(int texture, const Vec2& uv, double footprint) cons
   opt.swrap = opt.twrap = OIIO::TextureOpt::WrapPeriodic;
   opt.mipmode = OIIO::TextureOpt::MipModeTrilinear;
   opt.interpmode = OIIO::TextureOpt::InterpBilinear;
-  const float s = static_cast<float>(uv.x), t = static_cast<float>(1.0 - uv.y);
-  const float d = static_cast<float>(footprint);
+  const Vec2 st = finite_or_origin(uv);
+  const float s = static_cast<float>(st.x), t = static_cast<float>(1.0 - st.y);
+  const float d = std::isfinite(footprint) ? static_cast<float>(footprint) : 0.0f;
   float rgb[3] = {0, 0, 0};
   system_->ts->texture(system_->names[texture], opt, s, t, d, 0.0f, 0.0f, d, 3, rgb);
   return {rgb[0], rgb[1], rgb[2]};
