@@ -352,26 +352,10 @@ void check_sample(const Value& rays_value, const Sample& s, const TreeFile& t) {
   }
 }
 
-}  // namespace
-
-TreeFile parse_tree(const std::string& text, const std::string& file) {
-  // The same text checks as for scenes: nesting, NUL bytes, encoding, duplicate names and
-  // numbers beyond a double, each at its line and column.
-  check_json_text(text, file, kMaxTreeJsonDepth);
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto at = what.find("syntax error");
-    throw InputError(file, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1),
-                     "valid JSON (a ray tree)", at == std::string::npos ? what : what.substr(at));
-  } catch (const json::exception& e) {
-    // Anything else the parser can throw (a number out of range) is still an input error.
-    throw InputError(file, "", "valid JSON (a ray tree)", e.what());
-  }
-  const Value root(doc, "", file);
-  if (!doc.is_object()) root.fail("a JSON object (a ray tree written by `raystep trace`)");
+// The header: everything but the pixels (options, camera, lights, objects, materials, the
+// sphere tree). `root` holds at least those members.
+TreeFile read_header(const Value& root, const std::string& file) {
+  if (!root.raw().is_object()) root.fail("a JSON object (a ray tree written by `raystep trace`)");
   if (!root.has("format")) {
     root.fail("a ray tree written by `raystep trace` (a member \"format\": \"raystep-ray-tree\")",
               root.has("objects") && root.has("camera") ? "no \"format\" (a scene file?)"
@@ -448,36 +432,110 @@ TreeFile parse_tree(const std::string& text, const std::string& file) {
     t.spheres.push_back(sp);
   }
 
-  const Value pixels = root.at("pixels");
-  const auto pixel_values = pixels.items();
-  if (pixel_values.empty()) pixels.fail("at least one pixel", "an empty array");
-  for (const auto& p : pixel_values) {
-    PixelTree pt;
-    pt.where = p.pointer();
-    auto xy = p.at("pixel").items(2, "[x, y]");
-    pt.x = static_cast<int>(xy[0].integer(0, t.camera.width - 1));
-    pt.y = static_cast<int>(xy[1].integer(0, t.camera.height - 1));
-    pt.value = p.at("value").vec3();
-    const Value samples = p.at("samples");
-    const auto sample_values = samples.items();
-    if (sample_values.empty() || sample_values.size() > 4) samples.fail("1 to 4 samples");
-    for (const auto& sv : sample_values) {
-      Sample s;
-      s.point = sv.at("point").vec2();
-      s.color = sv.at("color").vec3();
-      const Value rays = sv.at("rays");
-      const auto ray_values = rays.items();
-      if (ray_values.empty()) rays.fail("at least one ray (the primary ray)", "an empty array");
-      s.rays.reserve(ray_values.size());
-      s.frames.resize(ray_values.size());
-      s.vertices.resize(ray_values.size());
-      for (size_t i = 0; i < ray_values.size(); ++i)
-        s.rays.push_back(read_ray(ray_values[i], &s.frames[i], &s.vertices[i]));
-      check_sample(rays, s, t);
-      pt.samples.push_back(std::move(s));
-    }
-    t.pixels.push_back(std::move(pt));
+  return t;
+}
+
+// One element of "pixels", checked against the header already read.
+PixelTree read_pixel(const Value& p, const TreeFile& t) {
+  PixelTree pt;
+  pt.where = p.pointer();
+  auto xy = p.at("pixel").items(2, "[x, y]");
+  pt.x = static_cast<int>(xy[0].integer(0, t.camera.width - 1));
+  pt.y = static_cast<int>(xy[1].integer(0, t.camera.height - 1));
+  pt.value = p.at("value").vec3();
+  const Value samples = p.at("samples");
+  const auto sample_values = samples.items();
+  if (sample_values.empty() || sample_values.size() > 4) samples.fail("1 to 4 samples");
+  for (const auto& sv : sample_values) {
+    Sample s;
+    s.point = sv.at("point").vec2();
+    s.color = sv.at("color").vec3();
+    const Value rays = sv.at("rays");
+    const auto ray_values = rays.items();
+    if (ray_values.empty()) rays.fail("at least one ray (the primary ray)", "an empty array");
+    s.rays.reserve(ray_values.size());
+    s.frames.resize(ray_values.size());
+    s.vertices.resize(ray_values.size());
+    for (size_t i = 0; i < ray_values.size(); ++i)
+      s.rays.push_back(read_ray(ray_values[i], &s.frames[i], &s.vertices[i]));
+    check_sample(rays, s, t);
+    pt.samples.push_back(std::move(s));
   }
+  return pt;
+}
+
+// The members a header must have before the pixels can be read one by one (the writer puts
+// them all before "pixels").
+bool has_header(const json& members) {
+  for (const char* key : {"format", "version", "scene", "command", "options", "camera", "image",
+                          "background", "ambient", "lights", "objects", "materials",
+                          "triangle_count", "spheres"}) {
+    if (!members.contains(key)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TreeFile parse_tree(const std::string& text, const std::string& file) {
+  // The same text checks as for scenes: nesting, NUL bytes, encoding, duplicate names and
+  // numbers beyond a double, each at its line and column.
+  check_json_text(text, file, kMaxTreeJsonDepth);
+  // The document is read as it is parsed: the header's members are collected, and each pixel
+  // is turned into the model as soon as its object closes and then dropped from the parsed
+  // document. So memory holds the model and one pixel's JSON, not the whole document's (about
+  // ten times the file). A file whose pixels come before its header (not as the writer puts
+  // them) is read whole instead.
+  TreeFile t;
+  json header = json::object();
+  std::string member;  // the root's member being parsed
+  bool streaming = false, buffered = false;
+  size_t next_pixel = 0;
+  auto on_event = [&](int depth, json::parse_event_t event, json& parsed) {
+    if (depth == 1 && event == json::parse_event_t::key) {
+      member = parsed.get<std::string>();
+      return true;
+    }
+    if (member == "pixels" && depth == 2 && event == json::parse_event_t::object_end && !buffered) {
+      if (!streaming) {
+        if (!has_header(header)) {
+          buffered = true;  // pixels first: keep them all, read at the end
+          return true;
+        }
+        t = read_header(Value(header, "", file), file);
+        streaming = true;
+      }
+      t.pixels.push_back(read_pixel(Value(parsed, "/pixels/" + std::to_string(next_pixel++), file), t));
+      return false;  // drop it from the document
+    }
+    const bool member_done = depth == 1 && (event == json::parse_event_t::value ||
+                                            event == json::parse_event_t::object_end ||
+                                            event == json::parse_event_t::array_end);
+    if (member_done && member != "pixels") header[member] = parsed;
+    return true;
+  };
+  json doc;
+  try {
+    doc = json::parse(text, on_event);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto at = what.find("syntax error");
+    throw InputError(file, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1),
+                     "valid JSON (a ray tree)", at == std::string::npos ? what : what.substr(at));
+  } catch (const json::exception& e) {
+    // Anything else the parser can throw (a number out of range) is still an input error.
+    throw InputError(file, "", "valid JSON (a ray tree)", e.what());
+  }
+  if (!streaming) {
+    // No pixel read yet: an empty or missing "pixels", a file that is not a tree, or pixels
+    // before the header. The whole document is there to be read in the usual order.
+    const Value root(doc, "", file);
+    t = read_header(root, file);
+    const Value pixels = root.at("pixels");
+    const auto pixel_values = pixels.items();
+    for (const auto& p : pixel_values) t.pixels.push_back(read_pixel(p, t));
+  }
+  if (t.pixels.empty()) Value(doc, "", file).at("pixels").fail("at least one pixel", "an empty array");
   return t;
 }
 
