@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text_check.hpp"
 #include "core/text_position.hpp"
 #include "scene/json_reader.hpp"  // describe_json, json_pointer_token: the engine's wording
@@ -540,16 +541,9 @@ TreeFile parse_tree(const std::string& text, const std::string& file) {
 }
 
 TreeFile read_tree_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw InputError(path, "", "a ray-tree file (from `raystep trace`)", "no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path, "", "a ray-tree file (from `raystep trace`)", "a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a ray-tree file that can be read", "cannot open it");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_tree(buffer.str(), path);
+  // A regular file of bounded size: a FIFO or /dev/zero named as a tree is refused at once.
+  const InputFile file(path, "a ray-tree file (from `raystep trace`)", kMaxTreeFileBytes);
+  return parse_tree(file.read_all(), path);
 }
 
 }  // namespace raystep::inspect

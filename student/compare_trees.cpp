@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text_check.hpp"
 
 namespace raystep::student {
@@ -16,13 +16,11 @@ namespace {
 using Json = nlohmann::ordered_json;  // keeps the fields in the file's order
 
 Json read_tree(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "a ray-tree file", "a file that cannot be opened");
-  std::stringstream text;
-  text << in.rdbuf();
+  const InputFile file(path, "a ray-tree file", kMaxTreeFileBytes);
+  const std::string text = file.read_all();
   // first_difference() walks the two trees recursively: bound their depth first.
-  check_json_text(text.str(), path, kMaxTreeJsonDepth);
-  Json j = Json::parse(text.str(), nullptr, false);
+  check_json_text(text, path, kMaxTreeJsonDepth);
+  Json j = Json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("pixels") || !j["pixels"].is_array()) {
     throw InputError(path, "/pixels", "a ray tree written by raystep trace", "something else");
   }

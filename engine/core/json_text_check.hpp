@@ -10,6 +10,7 @@
 // One pass over the bytes, with no recursion, so any input is safe to check. Text that is not
 // valid JSON for another reason passes, and the parser reports it.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 namespace raystep {
@@ -23,5 +24,8 @@ void check_json_text(const std::string& text, const std::string& file, int max_d
 // parent's index, however deep the recursion went).
 constexpr int kMaxSceneJsonDepth = 64;
 constexpr int kMaxTreeJsonDepth = 64;
+// The largest ray-tree file its readers take (a 64 x 64 region of the showcase is about
+// 190 MB); scene files have theirs in scene/limits.hpp.
+constexpr int64_t kMaxTreeFileBytes = int64_t{4} << 30;
 
 }  // namespace raystep

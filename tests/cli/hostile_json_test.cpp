@@ -121,5 +121,20 @@ TEST_F(hostile_trees, the_inspector_and_compare_trees_refuse_them_at_their_place
   }
 }
 
+// Not files at all: a device that never ends is refused by what it is, before any byte is read.
+TEST(hostile_trees_files, a_device_as_a_tree_is_refused_at_once) {
+  if (test::inspector_built()) {
+    const auto r = test::run_command(test::inspect_program() + " /dev/zero --export-vtp " +
+                                     test::output_dir("hostile_tree_device"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("/dev/zero: expected a ray-tree file"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("found a character device"), std::string::npos) << r.output;
+  }
+  const auto s =
+      test::run_command(test::bin_path("raystep-student") + " compare-trees /dev/zero /dev/zero");
+  EXPECT_EQ(s.exit_code, 2) << s.output;
+  EXPECT_NE(s.output.find("found a character device"), std::string::npos) << s.output;
+}
+
 }  // namespace
 }  // namespace raystep
