@@ -111,6 +111,20 @@ bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// Embree takes coordinates only up to 1.844e18 in size (its FLT_LARGE): its own assertion
+// ray.valid() aborts on a ray whose origin lies further out. raystep never asks that of it --
+// scenes are refused past 1e9 (scene/limits.hpp) -- so Embree is given only scenes and rays
+// inside its range here; the engine's own searches are given everything.
+constexpr double kEmbreeLargest = 1.844e18;
+bool within_embree_range(const Vec3& v) {
+  return std::abs(v.x) <= kEmbreeLargest && std::abs(v.y) <= kEmbreeLargest &&
+         std::abs(v.z) <= kEmbreeLargest;
+}
+bool within_embree_range(const raystep::Scene& scene) {
+  return std::all_of(scene.vertices.begin(), scene.vertices.end(),
+                     [](const raystep::Vertex& v) { return within_embree_range(v.position); });
+}
+
 // A ray from `origin` towards `target`, formed as the tracer forms one (the frame first, the
 // world ray read off it). Every step is kept from overflowing: halves are subtracted, and the
 // direction is scaled so that its largest component is 1 before it is normalised. A ray that
@@ -173,20 +187,48 @@ std::vector<raystep::RayQuery> some_rays(const raystep::Scene& scene) {
   std::abort();
 }
 
+// Whether the point where the ray meets the distance `t` lies in the triangle's bounding box
+// (widened by a little, for the rounding of origin + t direction). A hit outside it is not a
+// point of the triangle: the frame test answers so on a degenerate triangle (three corners on a
+// line, or nearly), where it divides by an area of about zero.
+bool hit_lies_on_triangle(const raystep::Scene& scene, const raystep::RayQuery& q,
+                          const raystep::Hit& h) {
+  const Vec3 p = q.ray.origin + h.t * q.ray.direction;
+  Vec3 lo = scene.vertex(h.triangle, 0), hi = lo;
+  for (int k = 1; k < 3; ++k) {
+    lo = glm::min(lo, scene.vertex(h.triangle, k));
+    hi = glm::max(hi, scene.vertex(h.triangle, k));
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    const double size =
+        std::max({std::abs(lo[axis]), std::abs(hi[axis]), std::abs(q.ray.origin[axis]), h.t});
+    const double slack = 1e-9 * size;
+    if (!(p[axis] >= lo[axis] - slack && p[axis] <= hi[axis] + slack)) return false;
+  }
+  return true;
+}
+
 // The BVH's boxes only choose which triangles are tested; each is then tested on the same
 // corners, in the same order, with the same double-precision test as brute force (accel/bvh.hpp,
 // "Exactness"). What must therefore hold on any input, however degenerate:
 //  - a BVH hit is one of brute force's hits, so brute force hits too, and not farther away;
-//  - the boxes are conservative (rounded outwards), so the BVH misses nothing brute force
-//    finds: where brute force hits, the BVH hits at the same distance.
-// The header promises the same bits; the distance is compared with a relative tolerance of
+//  - the boxes hold their triangles (they are rounded outwards), so where brute force's nearest
+//    hit is a point of its triangle, the BVH finds it: a hit at the same distance.
+// Not required: that the BVH finds a "hit" of brute force that lies off its triangle (see
+// hit_lies_on_triangle): the BVH rightly skips a box the ray does not meet, and takes the next
+// hit. The header promises the same bits; the distance is compared with a relative tolerance of
 // 1e-9 all the same, so that this check survives a future BVH that reorders the test's
-// arithmetic, while a triangle the boxes wrongly skipped (a different, farther hit) still fails.
-void check_bvh_agrees(const raystep::RayQuery& q, const std::optional<raystep::Hit>& brute,
+// arithmetic, while a triangle the boxes wrongly skipped (a farther hit, or none) still fails.
+void check_bvh_agrees(const raystep::Scene& scene, const raystep::RayQuery& q,
+                      const std::optional<raystep::Hit>& brute,
                       const std::optional<raystep::Hit>& bvh) {
+  const auto tolerance = [](double t) { return 1e-9 * std::max(1.0, std::abs(t)); };
   if (bvh && !brute) fail("the BVH hits where brute force finds nothing", q, brute, bvh);
-  if (brute && !bvh) fail("the BVH misses a triangle brute force hits", q, brute, bvh);
-  if (brute && bvh && std::abs(bvh->t - brute->t) > 1e-9 * std::max(1.0, std::abs(brute->t)))
+  if (bvh && bvh->t < brute->t - tolerance(brute->t))
+    fail("the BVH hits nearer than brute force", q, brute, bvh);
+  if (!brute || !hit_lies_on_triangle(scene, q, *brute)) return;
+  if (!bvh) fail("the BVH misses a triangle brute force hits", q, brute, bvh);
+  if (std::abs(bvh->t - brute->t) > tolerance(brute->t))
     fail("the BVH and brute force disagree on the hit distance", q, brute, bvh);
 }
 
@@ -214,7 +256,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   std::vector<raystep::AccelKind> kinds = {raystep::AccelKind::brute, raystep::AccelKind::spheres,
                                            raystep::AccelKind::bvh};
-  if (raystep::have_embree()) kinds.push_back(raystep::AccelKind::embree);
+  if (raystep::have_embree() && within_embree_range(scene))
+    kinds.push_back(raystep::AccelKind::embree);
   std::vector<std::unique_ptr<raystep::Accelerator>> accels;
   for (auto kind : kinds) {
     try {
@@ -229,13 +272,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (raystep::RayQuery q : some_rays(scene)) {
     raystep::TraversalCounts counts;
     const std::optional<raystep::Hit> brute_hit = brute.nearest(q, counts);
+    const bool embree_may = within_embree_range(q.ray.origin);
     for (const auto& accel : accels) {
+      if (accel->name() == "embree" && !embree_may) continue;
       const std::optional<raystep::Hit> hit = accel->nearest(q, counts);
-      if (accel->name() == "bvh") check_bvh_agrees(q, brute_hit, hit);
+      if (accel->name() == "bvh") check_bvh_agrees(scene, q, brute_hit, hit);
     }
     // Shadow feelers: a segment ending at the nearest hit, or a long one past everything.
     q.t_max = brute_hit ? brute_hit->t : 1e30;
-    for (const auto& accel : accels) check_all_hits(*accel, q, accel->name() != "embree");
+    for (const auto& accel : accels) {
+      if (accel->name() == "embree" && !(embree_may && q.t_max <= kEmbreeLargest)) continue;
+      check_all_hits(*accel, q, accel->name() != "embree");
+    }
   }
   return 0;
 }
