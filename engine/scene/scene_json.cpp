@@ -536,7 +536,9 @@ std::string scene_description_to_json(const SceneDescription& s) {
     root["scene_move"] = {{"transform", write_transform(s.scene_move.transform)},
                           {"move_lights", s.scene_move.move_lights}};
   }
-  return root.dump(2) + "\n";
+  // Replace, not throw: a caller that lets a path with bytes other than UTF-8 through (JSON holds
+  // only UTF-8) gets U+FFFD, not a raw type_error; save_scene_description refuses them first.
+  return root.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 namespace {
@@ -549,6 +551,31 @@ std::string rebase(const std::string& path, const std::string& from_file, const 
   const fs::path to_dir = fs::absolute(fs::path(to_file)).parent_path();
   return (from_dir / path).lexically_normal().lexically_relative(to_dir).string();
 }
+
+// Whether `text` is well-formed UTF-8: each lead byte followed by as many continuation bytes
+// (10xxxxxx) as it announces, no overlong forms, no surrogates, nothing above U+10FFFF.
+bool is_valid_utf8(const std::string& text) {
+  for (size_t i = 0; i < text.size();) {
+    const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char lead = byte(i);
+    size_t length = 0;
+    uint32_t code = 0;
+    if (lead < 0x80) length = 1, code = lead;
+    else if ((lead & 0xE0) == 0xC0) length = 2, code = lead & 0x1F;
+    else if ((lead & 0xF0) == 0xE0) length = 3, code = lead & 0x0F;
+    else if ((lead & 0xF8) == 0xF0) length = 4, code = lead & 0x07;
+    else return false;
+    if (i + length > text.size()) return false;
+    for (size_t k = 1; k < length; ++k) {
+      if ((byte(i + k) & 0xC0) != 0x80) return false;
+      code = (code << 6) | (byte(i + k) & 0x3F);
+    }
+    const uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += length;
+  }
+  return true;
+}
 }  // namespace
 
 void save_scene_description(const std::string& path, const SceneDescription& original) {
@@ -557,6 +584,22 @@ void save_scene_description(const std::string& path, const SceneDescription& ori
     if (auto* f = std::get_if<MeshFile>(&o.geometry)) f->path = rebase(f->path, original.file, path);
   }
   for (auto& m : scene.materials) m.texture = rebase(m.texture, original.file, path);
+  // Rebased, a path may pass through a folder whose name is not UTF-8 (Latin-1, say): JSON cannot
+  // hold it, and a path with its bytes replaced would not find the file. Refused, before writing.
+  auto check_utf8 = [&](const std::string& file_path, const std::string& place) {
+    if (!is_valid_utf8(file_path)) {
+      throw InputError(path, place, "a path that is valid UTF-8 (JSON holds no other)",
+                       "bytes that are not UTF-8 in \"" + file_path + "\"; save beside the scene");
+    }
+  };
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (const auto* f = std::get_if<MeshFile>(&scene.objects[i].geometry)) {
+      check_utf8(f->path, "/objects/" + std::to_string(i) + "/mesh/file");
+    }
+  }
+  for (size_t i = 0; i < scene.materials.size(); ++i) {
+    check_utf8(scene.materials[i].texture, "/materials/" + std::to_string(i) + "/texture");
+  }
   const std::string text = scene_description_to_json(scene);
   TempFile temp(path);
   {

@@ -183,7 +183,9 @@ RayTreeWriter::RayTreeWriter(const std::string& path, const Scene& scene, const 
   out_.open(temp_->path(), std::ios::binary);
   if (!out_) throw InputError(path, "", "a file that can be written", "cannot create it");
   // The header is dumped whole, without its closing brace, and the pixels follow one by one.
-  std::string head = header_json(scene, accel, header).dump(1);
+  // A path may hold bytes that are not UTF-8, which JSON cannot; they become U+FFFD (the
+  // header only records the paths; the inspector takes --scene when it cannot find the scene).
+  std::string head = header_json(scene, accel, header).dump(1, ' ', false, json::error_handler_t::replace);
   head.pop_back();  // "}"
   while (!head.empty() && (head.back() == '\n' || head.back() == ' ')) head.pop_back();
   out_ << head << ",\n \"pixels\": [";
@@ -191,20 +193,25 @@ RayTreeWriter::RayTreeWriter(const std::string& path, const Scene& scene, const 
 
 RayTreeWriter::~RayTreeWriter() = default;
 
+// Streamed ray by ray, never as one json value for the whole pixel: a deep tree of glass and
+// mirrors has millions of rays, and nlohmann's destructor allocates (it flattens nested values
+// onto a heap stack), so destroying one huge value after running out of memory threw from a
+// noexcept destructor, which is std::terminate. Small values also keep the memory down.
 void RayTreeWriter::write_pixel(int x, int y, const Color& value, const std::vector<RayTree>& samples) {
-  json p;
-  p["pixel"] = {x, y};
+  auto text = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
   // The value exactly as the image stores it (float), so it can be compared bit for bit.
-  p["value"] = {static_cast<float>(value.r), static_cast<float>(value.g), static_cast<float>(value.b)};
-  json s = json::array();
-  for (const auto& tree : samples) {
-    json rays = json::array();
-    for (const auto& n : tree.rays) rays.push_back(node_json(scene_, n));
+  const json stored = {static_cast<float>(value.r), static_cast<float>(value.g), static_cast<float>(value.b)};
+  out_ << (first_pixel_ ? "\n  " : ",\n  ") << "{\"pixel\":" << text(json::array({x, y}))
+       << ",\"value\":" << text(stored) << ",\"samples\":[";
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const RayTree& tree = samples[i];
+    out_ << (i ? "," : "") << "{\"point\":" << text(vec(tree.point)) << ",\"color\":"
+         << text(vec(tree.root().result.color)) << ",\"rays\":[";
+    for (size_t k = 0; k < tree.rays.size(); ++k) out_ << (k ? "," : "") << text(node_json(scene_, tree.rays[k]));
+    out_ << "]}";
     rays_ += tree.rays.size();
-    s.push_back({{"point", vec(tree.point)}, {"color", vec(tree.root().result.color)}, {"rays", rays}});
   }
-  p["samples"] = s;
-  out_ << (first_pixel_ ? "\n  " : ",\n  ") << p.dump();
+  out_ << "]}";
   first_pixel_ = false;
 }
 
