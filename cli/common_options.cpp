@@ -1,8 +1,13 @@
 #include "common_options.hpp"
 
+#include <sys/resource.h>
+
+#include <cmath>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.hpp"
+#include "scene/build.hpp"
 #include "scene/limits.hpp"
 #include "scene/scene_json.hpp"
 
@@ -11,8 +16,8 @@ namespace raystep::cli {
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("scene", o.scene_path, "Scene file (JSON, docs/scene-format.md)")->required();
   app.add_option("--stage", o.stage, "Features on, in lesson order")
-      ->check(CLI::IsMember({"primary", "frames", "reflection", "refraction", "shading", "shadows",
-                             "hierarchies"}))
+      ->check(CLI::IsMember(
+          {"primary", "frames", "reflection", "refraction", "shading", "shadows", "hierarchies"}))
       ->capture_default_str();
   app.add_option("--width", o.width, "Image width in pixels (default: the scene's)")
       ->check(CLI::Range(1, limits::kMaxImageSide));
@@ -28,7 +33,8 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_flag("--no-shadows{true},--shadows{false}", o.no_shadows,
                "Shadow feelers off or on (on by default from stage shadows)");
   app.add_flag("--aa", o.aa, "Anti-aliasing: four rays per pixel at (i+-0.25, j+-0.25)");
-  app.add_option("--threads", o.threads, "Threads (default: all cores)")->check(CLI::Range(0, 1024));
+  app.add_option("--threads", o.threads, "Threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
   app.add_option("--accel", o.accel, "Accelerator: auto, brute, spheres, bvh, embree")
       ->check(CLI::IsMember({"auto", "brute", "spheres", "bvh", "embree"}))
       ->capture_default_str();
@@ -40,7 +46,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->check(CLI::IsMember({"original", "nearest-first"}))
       ->capture_default_str();
   app.add_option("--screen-distance", o.screen_distance, "Camera-to-screen distance h")
-      ->check(CLI::Range(1e-9, 1e6));
+      ->check(finite_range(1e-9, 1e6));
   add_move_options(app, o.moves);
 }
 
@@ -48,17 +54,23 @@ RenderOptions to_render_options(const CommonOptions& o) {
   RenderOptions r;
   r.stage = *parse_stage(o.stage);
   r.depth = o.depth;
-  r.transparency = o.transparency == "simple" ? TransparencyModel::simple : TransparencyModel::refraction;
+  r.transparency =
+      o.transparency == "simple" ? TransparencyModel::simple : TransparencyModel::refraction;
   r.shadows = !o.no_shadows;
   r.antialias = o.aa;
   r.threads = o.threads;
   r.texture_filter = o.texture_filter == "nearest" ? TextureFilter::nearest : TextureFilter::mipmap;
   r.sphere_tree_nearest_first = o.sphere_order == "nearest-first";
-  if (o.accel == "brute") r.accel = AccelKind::brute;
-  else if (o.accel == "spheres") r.accel = AccelKind::spheres;
-  else if (o.accel == "bvh") r.accel = AccelKind::bvh;
-  else if (o.accel == "embree") r.accel = AccelKind::embree;
-  else r.accel = AccelKind::automatic;
+  if (o.accel == "brute")
+    r.accel = AccelKind::brute;
+  else if (o.accel == "spheres")
+    r.accel = AccelKind::spheres;
+  else if (o.accel == "bvh")
+    r.accel = AccelKind::bvh;
+  else if (o.accel == "embree")
+    r.accel = AccelKind::embree;
+  else
+    r.accel = AccelKind::automatic;
   return r;
 }
 
@@ -76,6 +88,47 @@ SceneDescription load_and_move(const CommonOptions& o) {
   if (o.screen_distance > 0) d.camera.screen_distance = o.screen_distance;
   apply_moves(o.moves, d);
   return d;
+}
+
+CLI::Validator finite_range(double min, double max) {
+  std::ostringstream range;
+  range << "from " << min << " to " << max;
+  return CLI::Validator(
+      [min, max, text = range.str()](std::string& input) -> std::string {
+        double value = 0;
+        // Written as "inside" rather than "not outside", so that NaN fails it.
+        const bool inside = CLI::detail::lexical_cast(input, value) && value >= min && value <= max;
+        return inside ? "" : "expected a number " + text + ", found " + input;
+      },
+      "NUMBER " + range.str());
+}
+
+std::vector<RunFile> input_files(const SceneDescription& d) {
+  std::vector<RunFile> files = {{d.file, "the scene file"}};
+  for (size_t i = 0; i < d.objects.size(); ++i) {
+    if (const auto* f = std::get_if<MeshFile>(&d.objects[i].geometry)) {
+      files.push_back({resolve_scene_path(d, f->path),
+                       "a mesh of the scene (/objects/" + std::to_string(i) + "/mesh/file)"});
+    }
+  }
+  for (size_t i = 0; i < d.materials.size(); ++i) {
+    if (d.materials[i].texture.empty()) continue;
+    files.push_back({resolve_scene_path(d, d.materials[i].texture),
+                     "a texture of the scene (/materials/" + std::to_string(i) + "/texture)"});
+  }
+  return files;
+}
+
+std::string memory_limit_text() {
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) {
+    return "the memory of this machine";
+  }
+  std::ostringstream s;
+  s.precision(2);
+  s << std::fixed << static_cast<double>(limit.rlim_cur) / (1024.0 * 1024.0 * 1024.0)
+    << " GiB limit of ulimit -v";
+  return "the " + s.str();
 }
 
 }  // namespace raystep::cli

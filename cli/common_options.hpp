@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/output_target.hpp"
 #include "render/options.hpp"
 #include "scene/description.hpp"
 #include "scene_moves.hpp"
@@ -35,5 +36,17 @@ RenderOptions to_render_options(const CommonOptions& o);
 
 // Loads the scene, applies the size and moves, and prints warnings to stderr.
 SceneDescription load_and_move(const CommonOptions& o);
+
+// A number from min to max. CLI::Range lets NaN through: every comparison with NaN is false,
+// so `x < min || x > max` never holds for it, and a NaN move would be saved as `null`.
+CLI::Validator finite_range(double min, double max);
+
+// The files the run reads: the scene file and every mesh and texture it names, resolved as
+// build_scene resolves them. No output may be one of them (check_output_target).
+std::vector<RunFile> input_files(const SceneDescription& d);
+
+// How much memory the run may have, for out-of-memory messages: "the 1.4 GiB limit of
+// ulimit -v" when the process has one, else "the memory of this machine".
+std::string memory_limit_text();
 
 }  // namespace raystep::cli

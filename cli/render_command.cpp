@@ -52,6 +52,16 @@ std::string replay_command(const std::string& program, const std::vector<std::st
   return cmd + " --pixel " + std::to_string(x) + "," + std::to_string(y) + " -o pixel.json";
 }
 
+// Before any work: -o and --save-scene may be written, and neither is an input or the other.
+void check_outputs(const RenderArgs& a, const SceneDescription& description) {
+  std::vector<RunFile> others = input_files(description);
+  if (!a.save_scene.empty()) others.push_back({a.save_scene, "the scene file of --save-scene"});
+  check_output_target("-o", a.output, others);
+  if (a.save_scene.empty()) return;
+  others.back() = {a.output, "the image of -o"};
+  check_output_target("--save-scene", a.save_scene, others);
+}
+
 int run_render(const RenderArgs& a) {
   const RenderOptions options = to_render_options(a.common);
   if (!can_write_image(a.output)) {
@@ -60,6 +70,7 @@ int run_render(const RenderArgs& a) {
                      "\"" + a.output + "\"");
   }
   SceneDescription description = load_and_move(a.common);
+  check_outputs(a, description);
   if (!a.save_scene.empty()) save_scene_description(a.save_scene, description);
   std::vector<std::string> warnings;
   const Scene scene = build_scene(description, &warnings);

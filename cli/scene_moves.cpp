@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include "common_options.hpp"
 #include "core/error.hpp"
 #include "scene/limits.hpp"
 #include "scene/transform.hpp"
@@ -13,22 +14,42 @@ void add_move_options(CLI::App& app, SceneMoves& m) {
   const std::string g = "Scene and camera moves";
   // The same bounds as the scene file's (scene/limits.hpp), so --save-scene never writes a
   // scene that raystep would refuse to load.
-  const auto kAngle = CLI::Range(-1e6, 1e6);
-  const auto kDistance = CLI::Range(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+  // finite_range, not CLI::Range, which lets NaN through.
+  const auto kAngle = finite_range(-1e6, 1e6);
+  const auto kDistance = finite_range(-limits::kMaxCoordinate, limits::kMaxCoordinate);
   app.add_option("--object", m.objects, "Object to move (by name; repeat; default: all)")->group(g);
-  app.add_option("--scale", m.scale, "Scale the objects")->check(CLI::Range(1e-6, 1e6))->group(g);
-  app.add_option("--rotate-x", m.rotate_x, "Rotate the objects about OX, degrees")->check(kAngle)->group(g);
-  app.add_option("--rotate-y", m.rotate_y, "Rotate the objects about OY, degrees")->check(kAngle)->group(g);
-  app.add_option("--rotate-z", m.rotate_z, "Rotate the objects about OZ, degrees")->check(kAngle)->group(g);
+  app.add_option("--scale", m.scale, "Scale the objects")->check(finite_range(1e-6, 1e6))->group(g);
+  app.add_option("--rotate-x", m.rotate_x, "Rotate the objects about OX, degrees")
+      ->check(kAngle)
+      ->group(g);
+  app.add_option("--rotate-y", m.rotate_y, "Rotate the objects about OY, degrees")
+      ->check(kAngle)
+      ->group(g);
+  app.add_option("--rotate-z", m.rotate_z, "Rotate the objects about OZ, degrees")
+      ->check(kAngle)
+      ->group(g);
   app.add_option("--translate", m.translate, "Move the objects by X,Y,Z")
-      ->expected(3)->delimiter(',')->check(kDistance)->group(g);
+      ->expected(3)
+      ->delimiter(',')
+      ->check(kDistance)
+      ->group(g);
   app.add_flag("--move-lights", m.move_lights, "Move the lights with the objects")->group(g);
-  app.add_option("--turn-right", m.turn_right, "Turn the camera right (negative: left), degrees")->check(kAngle)->group(g);
-  app.add_option("--turn-up", m.turn_up, "Turn the camera up (negative: down), degrees")->check(kAngle)->group(g);
+  app.add_option("--turn-right", m.turn_right, "Turn the camera right (negative: left), degrees")
+      ->check(kAngle)
+      ->group(g);
+  app.add_option("--turn-up", m.turn_up, "Turn the camera up (negative: down), degrees")
+      ->check(kAngle)
+      ->group(g);
   app.add_option("--roll", m.roll, "Roll the camera clockwise, degrees")->check(kAngle)->group(g);
-  app.add_option("--move-right", m.move_right, "Move the camera right (negative: left)")->check(kDistance)->group(g);
-  app.add_option("--move-up", m.move_up, "Move the camera up (negative: down)")->check(kDistance)->group(g);
-  app.add_option("--move-forward", m.move_forward, "Move the camera forward (negative: back)")->check(kDistance)->group(g);
+  app.add_option("--move-right", m.move_right, "Move the camera right (negative: left)")
+      ->check(kDistance)
+      ->group(g);
+  app.add_option("--move-up", m.move_up, "Move the camera up (negative: down)")
+      ->check(kDistance)
+      ->group(g);
+  app.add_option("--move-forward", m.move_forward, "Move the camera forward (negative: back)")
+      ->check(kDistance)
+      ->group(g);
 }
 
 void apply_moves(const SceneMoves& m, SceneDescription& d) {
@@ -38,12 +59,15 @@ void apply_moves(const SceneMoves& m, SceneDescription& d) {
   if (m.rotate_y != 0) steps.push_back({TransformStep::Kind::rotate_y, Vec3(0.0), m.rotate_y});
   if (m.rotate_z != 0) steps.push_back({TransformStep::Kind::rotate_z, Vec3(0.0), m.rotate_z});
   if (m.translate.size() == 3) {
-    steps.push_back({TransformStep::Kind::translate, {m.translate[0], m.translate[1], m.translate[2]}, 0});
+    steps.push_back(
+        {TransformStep::Kind::translate, {m.translate[0], m.translate[1], m.translate[2]}, 0});
   }
   for (const auto& name : m.objects) {
     const bool known = std::any_of(d.objects.begin(), d.objects.end(),
                                    [&](const ObjectDescription& o) { return o.name == name; });
-    if (!known) throw InputError("command line", "--object", "the name of an object in the scene", "\"" + name + "\"");
+    if (!known)
+      throw InputError("command line", "--object", "the name of an object in the scene",
+                       "\"" + name + "\"");
   }
   if (!steps.empty()) {
     for (auto& o : d.objects) {
@@ -56,8 +80,8 @@ void apply_moves(const SceneMoves& m, SceneDescription& d) {
       for (auto& l : d.lights) apply_transform(matrix, l.light);
     }
   }
-  const bool camera_moves = m.turn_right != 0 || m.turn_up != 0 || m.roll != 0 || m.move_right != 0 ||
-                            m.move_up != 0 || m.move_forward != 0;
+  const bool camera_moves = m.turn_right != 0 || m.turn_up != 0 || m.roll != 0 ||
+                            m.move_right != 0 || m.move_up != 0 || m.move_forward != 0;
   if (camera_moves) {
     constexpr double deg = std::numbers::pi / 180.0;
     Camera c = make_camera(d.camera);

@@ -1,7 +1,11 @@
 // raystep trace: why is this pixel this colour? Records the whole recursion of chosen pixels
 // as a ray tree (docs/ray-tree-format.md).
+#include <charconv>
 #include <iostream>
 #include <memory>
+#include <new>
+#include <optional>
+#include <string_view>
 
 #include "commands.hpp"
 #include "common_options.hpp"
@@ -22,73 +26,119 @@ struct TraceArgs {
   std::string command_line;
 };
 
-std::pair<int, int> parse_pixel(const std::string& text) {
-  int x = 0, y = 0;
-  char comma = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d %c %d %c", &x, &comma, &y, &extra) != 3 || comma != ',') {
-    throw InputError("command line", "--pixel " + text, "X,Y (two whole numbers)", "\"" + text + "\"");
-  }
-  return {x, y};
+// A whole number exactly as written, or nothing. Read into 64 bits and range-checked by the
+// caller: read into an int, 4294967297 wrapped around to 1 and traced a pixel nobody asked for.
+std::optional<int64_t> parse_whole_number(std::string_view text) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  int64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
+  return value;
 }
 
-void check_inside(const std::string& option, int x, int y, const Camera& c) {
+std::pair<int64_t, int64_t> parse_pixel(const std::string& text) {
+  const auto comma = text.find(',');
+  const auto x = parse_whole_number(std::string_view(text).substr(0, comma));
+  const auto y = comma == std::string::npos
+                     ? std::nullopt
+                     : parse_whole_number(std::string_view(text).substr(comma + 1));
+  if (!x || !y) {
+    throw InputError("command line", "--pixel " + text, "X,Y (two whole numbers)",
+                     "\"" + text + "\"");
+  }
+  return {*x, *y};
+}
+
+void check_inside(const std::string& option, int64_t x, int64_t y, const CameraDescription& c) {
   if (x < 0 || y < 0 || x >= c.width || y >= c.height) {
     throw InputError("command line", option,
-                     "a pixel inside the " + std::to_string(c.width) + "x" + std::to_string(c.height) +
-                         " image (0 <= X < " + std::to_string(c.width) + ", 0 <= Y < " +
-                         std::to_string(c.height) + ")",
+                     "a pixel inside the " + std::to_string(c.width) + "x" +
+                         std::to_string(c.height) + " image (0 <= X < " + std::to_string(c.width) +
+                         ", 0 <= Y < " + std::to_string(c.height) + ")",
                      std::to_string(x) + "," + std::to_string(y));
   }
 }
 
-int run_trace(const TraceArgs& a) {
-  const RenderOptions options = to_render_options(a.common);
-  SceneDescription description = load_and_move(a.common);
-  std::vector<std::string> warnings;
-  const Scene scene = build_scene(description, &warnings);
-  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
-
+// The pixels asked for, each inside the image, in the order given.
+std::vector<std::pair<int, int>> chosen_pixels(const TraceArgs& a,
+                                               const CameraDescription& camera) {
   std::vector<std::pair<int, int>> pixels;
   for (const auto& p : a.pixels) {
     const auto [x, y] = parse_pixel(p);
-    check_inside("--pixel " + p, x, y, scene.camera);
-    pixels.emplace_back(x, y);
+    check_inside("--pixel " + p, x, y, camera);
+    pixels.emplace_back(static_cast<int>(x), static_cast<int>(y));
   }
   if (!a.region.empty()) {
     const int x0 = std::min(a.region[0], a.region[2]), x1 = std::max(a.region[0], a.region[2]);
     const int y0 = std::min(a.region[1], a.region[3]), y1 = std::max(a.region[1], a.region[3]);
-    check_inside("--region (first corner)", x0, y0, scene.camera);
-    check_inside("--region (second corner)", x1, y1, scene.camera);
+    check_inside("--region (first corner)", x0, y0, camera);
+    check_inside("--region (second corner)", x1, y1, camera);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) pixels.emplace_back(x, y);
   }
-  if (pixels.empty()) throw InputError("command line", "--pixel/--region", "at least one pixel", "none");
+  if (pixels.empty())
+    throw InputError("command line", "--pixel/--region", "at least one pixel", "none");
+  return pixels;
+}
+
+int interrupted_exit() {
+  std::cerr << "interrupted: no ray tree written\n";
+  return kExitInterrupted;
+}
+
+int run_trace(const TraceArgs& a) {
+  const RenderOptions options = to_render_options(a.common);
+  for (const auto& p : a.pixels) parse_pixel(p);  // a typo fails before the scene is read
+  SceneDescription description = load_and_move(a.common);
+  // Every check before the scene is built (meshes imported) and anything traced.
+  const std::vector<std::pair<int, int>> pixels = chosen_pixels(a, description.camera);
+  check_output_target("-o", a.output, input_files(description));
+  std::vector<std::string> warnings;
+  const Scene scene = build_scene(description, &warnings);
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
 
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
   const Tracer tracer(scene, *accel, options, textures);
   TraceHeader header{a.common.scene_path, options, accel->name(), a.command_line};
   RayTreeWriter writer(a.output, scene, *accel, header);
-  RayTreeRecorder recorder;
   RayCounts counts;
-  for (const auto& [x, y] : pixels) {
-    if (interrupted()) {
-      std::cerr << "interrupted: no ray tree written\n";
-      return kExitInterrupted;
+  std::pair<int, int> current{-1, -1};
+  try {
+    // Inside the try: a tree too large for memory is freed before the message is made.
+    RayTreeRecorder recorder;
+    for (const auto& [x, y] : pixels) {
+      if (interrupted()) return interrupted_exit();
+      current = {x, y};
+      // The same samples, in the same order, combined the same way as Tracer::pixel.
+      const auto points = Tracer::sample_points(x, y, options.antialias);
+      std::vector<RayTree> trees;
+      std::array<Color, 4> colors;
+      for (int i = 0; i < points.count; ++i) {
+        colors[i] = tracer.sample(points.points[i].x, points.points[i].y, counts, &recorder);
+        trees.push_back(recorder.take());
+      }
+      writer.write_pixel(x, y, Tracer::combine(colors.data(), points.count), trees);
     }
-    // The same samples, in the same order, combined the same way as Tracer::pixel.
-    const auto points = Tracer::sample_points(x, y, options.antialias);
-    std::vector<RayTree> trees;
-    std::array<Color, 4> colors;
-    for (int i = 0; i < points.count; ++i) {
-      colors[i] = tracer.sample(points.points[i].x, points.points[i].y, counts, &recorder);
-      trees.push_back(recorder.take());
-    }
-    writer.write_pixel(x, y, Tracer::combine(colors.data(), points.count), trees);
+  } catch (const std::bad_alloc&) {
+    throw InputError(a.output, "", "a ray tree that fits in memory",
+                     "pixel " + std::to_string(current.first) + "," +
+                         std::to_string(current.second) + " at --depth " +
+                         std::to_string(options.depth) + " needs more than " + memory_limit_text() +
+                         "; lower --depth or trace fewer pixels");
   }
-  const uint64_t bytes = writer.finish();
-  std::cerr << "wrote " << a.output << ": " << pixels.size() << " pixel(s), " << writer.rays_written()
-            << " rays, " << bytes << " bytes\n";
+  uint64_t bytes = 0;
+  try {
+    bytes = writer.finish();
+  } catch (const InputError&) {
+    // A signal just before the rename removes the temporary file under the writer's feet.
+    if (interrupted()) return interrupted_exit();
+    throw;
+  }
+  std::cerr << "wrote " << a.output << ": " << pixels.size() << " pixel(s), "
+            << writer.rays_written() << " rays, " << bytes << " bytes\n";
   std::cout << a.output << "\n";
   return 0;
 }
@@ -102,7 +152,8 @@ std::function<int()> add_trace_command(CLI::App& app, const std::string& command
   add_common_options(*cmd, args->common);
   cmd->add_option("--pixel", args->pixels, "Pixel X,Y to trace (repeat for more)");
   cmd->add_option("--region", args->region, "Block of pixels X0,Y0,X1,Y1 (corners included)")
-      ->expected(4)->delimiter(',');
+      ->expected(4)
+      ->delimiter(',');
   cmd->add_option("-o,--output", args->output, "Ray-tree JSON file")->required();
   return [args] { return run_trace(*args); };
 }

@@ -5,10 +5,15 @@
 // same pixel (the student's) is drawn over the first in its own style.
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <string_view>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "display.hpp"
@@ -50,28 +55,58 @@ struct Args {
   std::string compare_label = "yours";
 };
 
-std::pair<int, int> parse_pair(const std::string& option, const std::string& text, char separator,
-                               const char* what) {
-  int a = 0, b = 0;
-  char sep = 0, extra = 0;
-  const std::string format = std::string("%d %c %d %c");
-  if (std::sscanf(text.c_str(), format.c_str(), &a, &sep, &b, &extra) != 3 || sep != separator) {
-    throw InputError("command line", option, what, "\"" + text + "\"");
-  }
-  return {a, b};
+// A whole number exactly as written, or nothing: read into 64 bits and range-checked by the
+// caller, so that 4294968576 does not wrap around into 1280 (sscanf's %d did).
+std::optional<int64_t> parse_whole_number(std::string_view text) {
+  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  int64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
+  return value;
+}
+
+// "A<separator>B", two whole numbers.
+std::pair<int64_t, int64_t> parse_pair(const std::string& option, const std::string& text,
+                                       char separator, const char* what) {
+  const auto at = text.find(separator);
+  const auto a = parse_whole_number(std::string_view(text).substr(0, at));
+  const auto b = at == std::string::npos
+                     ? std::nullopt
+                     : parse_whole_number(std::string_view(text).substr(at + 1));
+  if (!a || !b) throw InputError("command line", option, what, "\"" + text + "\"");
+  return {*a, *b};
 }
 
 std::pair<double, double> parse_point(const std::string& option, const std::string& text) {
   double a = 0, b = 0;
   char sep = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &a, &sep, &b, &extra) != 3 || sep != ',') {
+  // std::isfinite: sscanf reads "nan" and "inf" as numbers.
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &a, &sep, &b, &extra) != 3 || sep != ',' ||
+      !std::isfinite(a) || !std::isfinite(b)) {
     throw InputError("command line", option, "X,Y (window pixels from the top-left corner)",
                      "\"" + text + "\"");
   }
   return {a, b};
 }
 
+// CLI::Range lets NaN through (every comparison with NaN is false); this does not.
+CLI::Validator finite_range(double min, double max) {
+  const std::string range = "from " + std::to_string(min) + " to " + std::to_string(max);
+  return CLI::Validator(
+      [min, max, range](std::string& input) -> std::string {
+        double value = 0;
+        const bool inside = CLI::detail::lexical_cast(input, value) && value >= min && value <= max;
+        return inside ? "" : "expected a number " + range + ", found " + input;
+      },
+      "NUMBER " + range);
+}
+
 int run(const Args& a) {
+  // Every option's text first, before the files are read or a display is needed.
+  std::vector<std::pair<double, double>> clicks;
+  for (const auto& c : a.click_at) clicks.push_back(parse_point("--click-at", c));
   TreeFile tree = read_tree_file(a.tree);
   if (a.pixel_index < 0 || a.pixel_index >= static_cast<int>(tree.pixels.size())) {
     throw InputError(
@@ -84,8 +119,8 @@ int run(const Args& a) {
   if (w < 200 || h < 150 || w > 8192 || h > 8192) {
     throw InputError("command line", "--size", "a size from 200x150 to 8192x8192", a.size);
   }
-  o.width = w;
-  o.height = h;
+  o.width = static_cast<int>(w);
+  o.height = static_cast<int>(h);
   o.view = a.view == "camera" ? ViewPreset::camera
            : a.view == "top"  ? ViewPreset::top
            : a.view == "side" ? ViewPreset::side
@@ -116,7 +151,7 @@ int run(const Args& a) {
                            std::to_string(tree.camera.height) + " image",
                        std::to_string(x) + "," + std::to_string(y));
     }
-    tree.pixels.push_back(tracer.trace(x, y));
+    tree.pixels.push_back(tracer.trace(static_cast<int>(x), static_cast<int>(y)));
     pixel_index = static_cast<int>(tree.pixels.size()) - 1;
   }
   for (const auto& note : tracer.notes()) std::cerr << "note: " << note << "\n";
@@ -138,22 +173,22 @@ int run(const Args& a) {
 
   if (!a.select.empty()) {
     const PixelTree& p = tree.pixels[pixel_index];
-    int sample = 0, id = 0;
-    char sep = 0, extra = 0;
-    const int n = std::sscanf(a.select.c_str(), "%d %c %d %c", &sample, &sep, &id, &extra);
-    if (n == 1) {
-      id = sample;
-      sample = 0;
-    } else if (n != 3 || sep != ':') {
-      throw InputError("command line", "--select", "a ray id, or SAMPLE:ID",
-                       "\"" + a.select + "\"");
+    int64_t sample = 0, id = 0;
+    if (a.select.find(':') == std::string::npos) {
+      const auto only = parse_whole_number(a.select);
+      if (!only)
+        throw InputError("command line", "--select", "a ray id, or SAMPLE:ID",
+                         "\"" + a.select + "\"");
+      id = *only;
+    } else {
+      std::tie(sample, id) = parse_pair("--select", a.select, ':', "a ray id, or SAMPLE:ID");
     }
-    if (sample < 0 || sample >= static_cast<int>(p.samples.size()) || id < 0 ||
-        id >= static_cast<int>(p.samples[sample].rays.size())) {
+    if (sample < 0 || sample >= static_cast<int64_t>(p.samples.size()) || id < 0 ||
+        id >= static_cast<int64_t>(p.samples[sample].rays.size())) {
       throw InputError("command line", "--select", "a ray of the pixel's tree",
                        "\"" + a.select + "\"");
     }
-    o.select = NodeRef{sample, id};
+    o.select = NodeRef{static_cast<int>(sample), static_cast<int>(id)};
   }
 
   if (!a.export_vtp.empty()) {
@@ -182,10 +217,7 @@ int run(const Args& a) {
   InspectorWindow window(tree, scene, tracer, image, pixel_index, o);
   if (headless) {
     for (const auto& k : a.press) window.press(k);
-    for (const auto& c : a.click_at) {
-      const auto [x, y] = parse_point("--click-at", c);
-      std::cout << window.click(x, y) << "\n";
-    }
+    for (const auto& [x, y] : clicks) std::cout << window.click(x, y) << "\n";
     if (!a.click_at.empty() || a.print_panel) std::cout << "--- panel\n" << window.panel_text();
     if (a.print_panel && !window.help_text().empty())
       std::cout << "--- help\n" << window.help_text() << "\n";
@@ -220,7 +252,7 @@ int main(int argc, char** argv) {
   app.add_option("--export-vtp", a.export_vtp,
                  "Write rays, hits, spheres, meshes, camera, lights as .vtp files here");
   app.add_option("--opacity", a.opacity, "Mesh opacity")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(finite_range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--spheres", a.spheres,
                  "Bounding spheres: tested (by the rays shown), all (one level), none")
