@@ -70,8 +70,8 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     Light light = l.light;
     light.direction = glm::normalize(light.direction);
     if (d.scene_move.move_lights) apply_transform(scene_move, light);
-    scene.lights.push_back(light);
     check_world_extent(light, d.file, "/lights/" + std::to_string(scene.lights.size()));
+    scene.lights.push_back(light);
   }
 
   // Materials, with their textures loaded once per file.
@@ -164,6 +164,7 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     }
 
     apply_transform(scene_move * transform_matrix(od.transform), mesh);
+    check_world_extent(mesh, d.file, od.transform.empty() ? place : place + "/transform");
     if (!mesh.has_normals) compute_area_weighted_normals(mesh);
     if (od.smooth) {
       for (auto& m : local) m = variant(m, *od.smooth);
@@ -175,7 +176,6 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     object.attenuation = od.attenuation;
     object.first_triangle = static_cast<uint32_t>(scene.triangles.size());
     const auto base = static_cast<uint32_t>(scene.vertices.size());
-    check_world_extent(mesh, d.file, od.transform.empty() ? place : place + "/transform");
     scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
