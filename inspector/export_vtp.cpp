@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "core/error.hpp"
+#include "core/output_target.hpp"
 #include "core/temp_file.hpp"
 #include "layers.hpp"
 
@@ -37,6 +38,12 @@ std::vector<ExportedFile> export_vtp(const std::string& folder, const TreeFile& 
                      "\"" + folder + "\"");
   }
   const std::filesystem::path dir(folder);
+  // Every file is asked for first, so a symlink or a device planted under one of the names
+  // stops the export before anything is written (core/output_target.hpp).
+  for (const char* name : {"rays.vtp", "hits.vtp", "blockers.vtp", "spheres.vtp",
+                           "sphere_centers.vtp", "meshes.vtp", "camera.vtp", "lights.vtp"}) {
+    check_output_target("--export-vtp", (dir / name).string(), {});
+  }
   const Drawing d = draw_pixel(pixel, scene, Filter{}, lengths_for(pixel, scene));
   std::vector<ExportedFile> out;
   out.push_back(write(dir / "rays.vtp", rays_polydata(d, pixel)));

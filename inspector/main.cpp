@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/output_target.hpp"
 #include "display.hpp"
 #include "export_vtp.hpp"
 #include "scene_link.hpp"
@@ -137,6 +138,13 @@ int run(const Args& a) {
   }
 
   const std::string scene_path = find_scene(tree, a.scene);
+  // The screenshot may not replace any file the run reads, nor anything but a regular file.
+  if (!a.screenshot.empty()) {
+    std::vector<RunFile> inputs = {{a.tree, "the ray-tree file"}, {scene_path, "the scene file"}};
+    if (!a.compare.empty()) inputs.push_back({a.compare, "the --compare tree"});
+    if (!a.image.empty()) inputs.push_back({a.image, "the --image picture"});
+    check_output_target("--screenshot", a.screenshot, inputs);
+  }
   std::vector<std::string> warnings;
   Scene scene = load_scene_for(tree, scene_path, &warnings);
   for (const auto& message : warnings) std::cerr << "warning: " << message << "\n";

@@ -12,7 +12,9 @@
 
 #include "app.hpp"
 #include "commands.hpp"
+#include "common_options.hpp"
 #include "core/error.hpp"
+#include "core/output_target.hpp"
 #include "student/check.hpp"
 #include "student/compare_images.hpp"
 #include "student/compare_trees.hpp"
@@ -94,6 +96,15 @@ int run_check(const PlugIns& yours, int lesson) {
 }
 
 int run_compare_images(const Settings& s) {
+  // The pictures this writes may replace neither the two it reads nor each other.
+  std::vector<RunFile> files = {{s.yours, "your picture"}, {s.engine, "the engine's picture"}};
+  for (const auto& [option, path] : {std::pair<const char*, const std::string&>{"--diff", s.diff},
+                                     {"--yours-png", s.yours_png},
+                                     {"--engine-png", s.engine_png}}) {
+    if (path.empty()) continue;
+    check_output_target(option, path, files);
+    files.push_back({path, std::string("the ") + option + " picture"});
+  }
   const Image yours = read_image(s.yours), engine = read_image(s.engine);
   const PictureDifference d = compare_pictures(yours, engine, s.tolerance);
   if (!d.same_size) {
@@ -155,8 +166,10 @@ int main(int argc, char** argv) {
     images->add_option("--yours-png", settings->yours_png,
                        "Also save your picture here (e.g. as PNG)");
     images->add_option("--engine-png", settings->engine_png, "Also save the engine's picture here");
-    images->add_option("--tolerance", settings->tolerance,
-                       "Largest channel difference that counts as equal");
+    images
+        ->add_option("--tolerance", settings->tolerance,
+                     "Largest channel difference that counts as equal")
+        ->check(cli::finite_range(0.0, 1e30));
     runners["compare-images"] = [settings] { return run_compare_images(*settings); };
 
     CLI::App* trees = app.add_subcommand("compare-trees",

@@ -340,5 +340,43 @@ TEST(output_safety, a_ray_tree_too_large_for_memory_is_a_clear_error) {
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "hall.json");
 }
 
+// The other programs' outputs are asked the same question: raystep-student compare-images'
+// pictures, raystep-inspect's screenshot and its exported .vtp files.
+TEST(output_safety, the_student_and_inspector_outputs_are_checked_too) {
+  const SceneFolder f = make_scene_folder("output_safety_other_programs");
+  const std::string png = f.dir + "/a.png", other = f.dir + "/b.png", tree = f.dir + "/t.json";
+  ASSERT_EQ(test::run_command(raystep() + " render " + f.scene + " -q -o " + png).exit_code, 0);
+  fs::copy_file(png, other);
+  ASSERT_EQ(
+      test::run_command(raystep() + " trace " + f.scene + " --pixel 3,3 -o " + tree).exit_code, 0);
+  const std::string png_before = read_all(png), tree_before = read_all(tree);
+  const std::string student = test::shell_quote(test::bin_path("raystep-student"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {student + " compare-images " + png + " " + other + " --diff " + png, "at --diff"},
+      {student + " compare-images " + png + " " + other + " --yours-png " + f.dir +
+           "/c.png --engine-png " + f.dir + "/c.png",
+       "at --engine-png"},
+      {student + " compare-images " + png + " " + other + " --tolerance nan", "--tolerance"},
+  };
+  std::vector<std::pair<std::string, std::string>> all = cases;
+  if (fs::exists(test::bin_path("raystep-inspect"))) {
+    const std::string inspect = test::shell_quote(test::bin_path("raystep-inspect"));
+    all.push_back({inspect + " " + tree + " --screenshot " + tree, "at --screenshot"});
+    fs::create_directories(f.dir + "/vtp");
+    fs::create_symlink(png, f.dir + "/vtp/hits.vtp");
+    all.push_back({inspect + " " + tree + " --export-vtp " + f.dir + "/vtp", "a symbolic link"});
+  }
+  for (const auto& [command, words] : all) {
+    const auto r = test::run_command(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << command << "\n" << r.output;
+  }
+  EXPECT_EQ(read_all(png), png_before);
+  EXPECT_EQ(read_all(tree), tree_before);
+  EXPECT_FALSE(fs::exists(f.dir + "/c.png"));
+  EXPECT_FALSE(fs::exists(f.dir + "/vtp/rays.vtp"))
+      << "nothing is exported when one name is refused";
+}
+
 }  // namespace
 }  // namespace raystep
