@@ -21,6 +21,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "accel/accelerator.hpp"
@@ -183,7 +184,7 @@ std::vector<raystep::RayQuery> some_rays(const raystep::Scene& scene) {
       what, q.ray.origin.x, q.ray.origin.y, q.ray.origin.z, q.ray.direction.x, q.ray.direction.y,
       q.ray.direction.z);
   if (brute) std::fprintf(stderr, "  brute: triangle %u at t = %.17g\n", brute->triangle, brute->t);
-  if (other) std::fprintf(stderr, "  bvh:   triangle %u at t = %.17g\n", other->triangle, other->t);
+  if (other) std::fprintf(stderr, "  other: triangle %u at t = %.17g\n", other->triangle, other->t);
   std::abort();
 }
 
@@ -242,7 +243,8 @@ void check_all_hits(const raystep::Accelerator& accel, const raystep::RayQuery& 
       q,
       [&](const raystep::Hit& h) {
         if (check_segment && !(h.t > 0.0 && h.t < q.t_max))
-          fail("all_hits reports a hit off the segment", q, h, {});
+          fail(("all_hits of " + accel.name() + " reports a hit off the segment").c_str(), q, {},
+               h);
         return true;
       },
       counts);
