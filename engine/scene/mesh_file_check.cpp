@@ -191,14 +191,21 @@ void check_ply(const InputFile& file, int64_t max_triangles) {
 
 void check_off(const InputFile& file, int64_t max_triangles) {
   // "OFF" (or COFF, NOFF, STOFF, ...), then "vertices faces edges", on the same line or on the
-  // first line after it that is neither empty nor a comment.
+  // first line after it that is neither empty nor a comment. The importer also takes a file
+  // without the keyword, whose first such line is the counts (found by the mesh-import fuzzer:
+  // "\n3 5\n5 \n" made assimp abort), so that is read too.
   std::istringstream lines(file.head(64 * 1024));
   bool keyword = false;
   for (std::string line; std::getline(lines, line);) {
     std::string_view rest(line);
     if (!keyword) {
-      const std::string_view first = next_word(rest);
-      if (first.size() < 3 || first.substr(first.size() - 3) != "OFF") return;  // not OFF text
+      const std::string_view blank = trim_left(rest);
+      if (blank.empty() || blank.front() == '#' || blank.front() == '\r') continue;
+      std::string_view after = rest;
+      const std::string_view first = next_word(after);
+      const bool has_keyword = first.size() >= 3 && first.substr(first.size() - 3) == "OFF";
+      if (!has_keyword && parse_count(first) < 0) return;  // not OFF text
+      if (has_keyword) rest = after;
       keyword = true;
     }
     rest = trim_left(rest);
@@ -206,6 +213,14 @@ void check_off(const InputFile& file, int64_t max_triangles) {
     const int64_t vertices = parse_count(next_word(rest)), faces = parse_count(next_word(rest));
     if (vertices < 0 || faces < 0) return;  // the importer's message says what is wrong
     check_counts(file, "the header", vertices, faces, max_triangles);
+    // Text needs at least 6 bytes a vertex ("0 0 0 ") and 2 a face ("0 "): assimp's OFF
+    // reader trusts the counts and fails an assertion when the faces are not there.
+    if (6 * vertices + 2 * faces > file.size()) {
+      throw InputError(file.path(), "the header",
+                       "counts a file of " + byte_count_words(file.size()) + " can hold",
+                       std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                           " faces");
+    }
     return;
   }
 }

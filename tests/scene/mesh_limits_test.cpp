@@ -89,6 +89,20 @@ TEST(mesh_limits, ply_and_off_headers_are_read_for_their_counts) {
   EXPECT_EQ(off.place(), "the header");
 }
 
+// Found by the mesh-import fuzzer: assimp reads an OFF file without its keyword too, trusts its
+// counts, and aborts when the faces are not there. Both spellings are checked before it runs.
+TEST(mesh_limits, off_counts_are_checked_with_or_without_the_keyword) {
+  for (const std::string text : {"\n3 5\n5 \n", "OFF\n3 5 0\n0 0 0\n"}) {
+    SCOPED_TRACE(text);
+    const InputError e = import_error(write_file("lying.off", text), 1000);
+    EXPECT_EQ(e.place(), "the header");
+    EXPECT_NE(e.expected().find("can hold"), std::string::npos) << e.what();
+  }
+  // An honest file without the keyword still imports.
+  EXPECT_NO_THROW(import_mesh_in_process(
+      write_file("plain.off", "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), 1000));
+}
+
 TEST(mesh_limits, binary_stl_count_is_read_from_its_header) {
   std::string stl(84, '\0');
   const uint32_t count = 3;
