@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "accel/accelerator.hpp"
+#include "accel/bvh.hpp"
 #include "accel/factory.hpp"
 #include "core/error.hpp"
 #include "core/frame.hpp"
@@ -117,14 +118,15 @@ bool is_finite(const Vec3& v) {
 // scenes are refused past 1e9 (scene/limits.hpp) -- so Embree is given only scenes and rays
 // inside its range here; the engine's own searches are given everything.
 constexpr double kEmbreeLargest = 1.844e18;
-bool within_embree_range(const Vec3& v) {
-  return std::abs(v.x) <= kEmbreeLargest && std::abs(v.y) <= kEmbreeLargest &&
-         std::abs(v.z) <= kEmbreeLargest;
+bool within(const Vec3& v, double largest) {
+  return std::abs(v.x) <= largest && std::abs(v.y) <= largest && std::abs(v.z) <= largest;
 }
-bool within_embree_range(const raystep::Scene& scene) {
+bool within(const raystep::Scene& scene, double largest) {
   return std::all_of(scene.vertices.begin(), scene.vertices.end(),
-                     [](const raystep::Vertex& v) { return within_embree_range(v.position); });
+                     [&](const raystep::Vertex& v) { return within(v.position, largest); });
 }
+bool within_embree_range(const Vec3& v) { return within(v, kEmbreeLargest); }
+bool within_embree_range(const raystep::Scene& scene) { return within(scene, kEmbreeLargest); }
 
 // A ray from `origin` towards `target`, formed as the tracer forms one (the frame first, the
 // world ray read off it). Every step is kept from overflowing: halves are subtracted, and the
@@ -271,14 +273,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   const raystep::Accelerator& brute = *accels[0];
 
+  // Beyond Bvh::kExactRange the BVH's float boxes reach to infinity and it may miss a hit
+  // (bvh.hpp, "Range"): there it is only asked to answer without fault.
+  const bool scene_in_bvh_range = within(scene, raystep::Bvh::kExactRange);
   for (raystep::RayQuery q : some_rays(scene)) {
     raystep::TraversalCounts counts;
     const std::optional<raystep::Hit> brute_hit = brute.nearest(q, counts);
     const bool embree_may = within_embree_range(q.ray.origin);
+    const bool bvh_exact = scene_in_bvh_range && within(q.ray.origin, raystep::Bvh::kExactRange);
     for (const auto& accel : accels) {
       if (accel->name() == "embree" && !embree_may) continue;
       const std::optional<raystep::Hit> hit = accel->nearest(q, counts);
-      if (accel->name() == "bvh") check_bvh_agrees(scene, q, brute_hit, hit);
+      if (accel->name() == "bvh" && bvh_exact) check_bvh_agrees(scene, q, brute_hit, hit);
     }
     // Shadow feelers: a segment ending at the nearest hit, or a long one past everything.
     q.t_max = brute_hit ? brute_hit->t : 1e30;

@@ -38,6 +38,10 @@
 // index of two at equal distance) and inherits the test's tie rule: no cracks at shared edges.
 // The frame test is brute force's at stage frames and later (at stage primary brute force
 // uses the world-space test instead, and answers may differ at edges).
+// Range: the boxes are floats, so this holds while every coordinate, of the triangles and of
+// the ray's origin, is within kExactRange (far beyond the scene loader's +-1e9). Past the
+// float range a box reaches to infinity and a ray's float origin is infinite: the BVH still
+// builds and answers without fault for any finite numbers, but it may miss a hit there.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -98,6 +102,9 @@ struct BvhStats {
 
 class Bvh final : public Accelerator {
  public:
+  // Coordinates up to this size give exactly brute force's answers (see "Range" above).
+  static constexpr double kExactRange = 1e30;
+
   // Four children per node, their boxes side by side (structure of arrays), so one visit
   // tests four boxes in one loop. A child is an interior node (count 0: child is its index
   // in nodes()) or a leaf (child is its first triangle in leaf order, count how many); an
