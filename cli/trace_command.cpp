@@ -1,6 +1,5 @@
 // raystep trace: why is this pixel this colour? Records the whole recursion of chosen pixels
 // as a ray tree (docs/ray-tree-format.md).
-#include <charconv>
 #include <iostream>
 #include <memory>
 #include <new>
@@ -10,6 +9,7 @@
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "core/error.hpp"
+#include "core/whole_number.hpp"
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
 #include "trace/ray_tree_json.hpp"
@@ -25,18 +25,6 @@ struct TraceArgs {
   std::string output;
   std::string command_line;
 };
-
-// A whole number exactly as written, or nothing. Read into 64 bits and range-checked by the
-// caller: read into an int, 4294967297 wrapped around to 1 and traced a pixel nobody asked for.
-std::optional<int64_t> parse_whole_number(std::string_view text) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  int64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
-  return value;
-}
 
 std::pair<int64_t, int64_t> parse_pixel(const std::string& text) {
   const auto comma = text.find(',');

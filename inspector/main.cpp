@@ -5,7 +5,6 @@
 // same pixel (the student's) is drawn over the first in its own style.
 
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/whole_number.hpp"
 #include "core/output_target.hpp"
 #include "display.hpp"
 #include "export_vtp.hpp"
@@ -55,18 +55,6 @@ struct Args {
   std::string compare;
   std::string compare_label = "yours";
 };
-
-// A whole number exactly as written, or nothing: read into 64 bits and range-checked by the
-// caller, so that 4294968576 does not wrap around into 1280 (sscanf's %d did).
-std::optional<int64_t> parse_whole_number(std::string_view text) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  int64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, error] = std::from_chars(text.data(), end, value);
-  if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
-  return value;
-}
 
 // "A<separator>B", two whole numbers.
 std::pair<int64_t, int64_t> parse_pair(const std::string& option, const std::string& text,
