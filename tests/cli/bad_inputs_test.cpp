@@ -46,12 +46,14 @@ TEST(bad_inputs, every_case_is_a_clear_error_with_no_output) {
   for (const auto& c : corpus()) {
     SCOPED_TRACE(c.file + " (" + c.note + ")");
     const std::string scene = "cd '" + test::source_path("tests/bad-inputs") + "' && " + raystep;
-    for (const std::string& command : {scene + " render " + c.file + " -o " + dir + "/image.png",
-                                       scene + " trace " + c.file + " --pixel 1,1 -o " + dir + "/tree.json"}) {
+    for (const std::string& command :
+         {scene + " render " + c.file + " -o " + dir + "/image.png",
+          scene + " trace " + c.file + " --pixel 1,1 -o " + dir + "/tree.json"}) {
       const auto r = test::run_command(command);
       EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
       EXPECT_NE(r.output.find("error: " + c.file), std::string::npos) << r.output;
-      EXPECT_NE(r.output.find(c.place), std::string::npos) << "place " << c.place << ": " << r.output;
+      EXPECT_NE(r.output.find(c.place), std::string::npos)
+          << "place " << c.place << ": " << r.output;
       EXPECT_NE(r.output.find("expected"), std::string::npos) << r.output;
       EXPECT_EQ(r.output.find("Sanitizer"), std::string::npos) << r.output;
       EXPECT_TRUE(folder_is_empty(dir)) << "output left behind by: " << command;
@@ -69,10 +71,12 @@ TEST(bad_inputs, command_line_errors) {
       {raystep + " render " + scene + " --depth 65 -o " + dir + "/a.png", "--depth"},
       {raystep + " render " + scene + " --width 0 -o " + dir + "/a.png", "--width"},
       {raystep + " render " + scene + " --stage bouncing -o " + dir + "/a.png", "--stage"},
-      {raystep + " render " + test::source_path("lessons") + " -o " + dir + "/a.png", "a directory"},
+      {raystep + " render " + test::source_path("lessons") + " -o " + dir + "/a.png",
+       "a directory"},
       {raystep + " render " + dir + "/none.json -o " + dir + "/a.png", "no such file"},
       {raystep + " render " + scene + " -o " + dir + "/a.unknown", "-o"},
-      {raystep + " render " + scene + " --object teapot --rotate-y 10 -o " + dir + "/a.png", "--object"},
+      {raystep + " render " + scene + " --object teapot --rotate-y 10 -o " + dir + "/a.png",
+       "--object"},
       {raystep + " trace " + scene + " --pixel '3;4' -o " + dir + "/t.json", "--pixel"},
       {raystep + " trace " + scene + " --region 0,0,999,1 -o " + dir + "/t.json", "--region"},
       {raystep + " trace " + scene + " -o " + dir + "/t.json", "at least one pixel"},
@@ -94,19 +98,31 @@ TEST(bad_inputs, warnings_name_unknown_fields_and_count_degenerate_triangles) {
     "objects": [ { "material": "m", "mesh": {
       "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [2, 0, 0]],
       "triangles": [[0, 1, 2], [0, 1, 3]] } } ] })";
-  const auto r = test::run_command(test::bin_path("raystep") + " render " + dir + "/scene.json -q -o " + dir + "/a.png");
+  const auto r = test::run_command(test::bin_path("raystep") + " render " + dir +
+                                   "/scene.json -q -o " + dir + "/a.png");
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("/camera/fov: unknown field \"fov\""), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("/materials/0/colour: unknown field"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("dropped 1 degenerate (zero-area) triangle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dropped 1 degenerate (zero-area) triangle"), std::string::npos)
+      << r.output;
 }
 
 // Ctrl-C during a render: exit code 130, and no file, partial or final.
 TEST(bad_inputs, interrupted_render_leaves_nothing) {
   const std::string dir = test::output_dir("interrupted");
   const std::string out = dir + "/slow.png";
-  std::vector<std::string> args = {test::bin_path("raystep"), "render", test::source_path("scenes/showcase.json"),
-                                   "--accel", "brute", "--width", "400", "--height", "300", "-q", "-o", out};
+  std::vector<std::string> args = {test::bin_path("raystep"),
+                                   "render",
+                                   test::source_path("scenes/showcase.json"),
+                                   "--accel",
+                                   "brute",
+                                   "--width",
+                                   "400",
+                                   "--height",
+                                   "300",
+                                   "-q",
+                                   "-o",
+                                   out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -119,6 +135,46 @@ TEST(bad_inputs, interrupted_render_leaves_nothing) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_TRUE(folder_is_empty(dir));
+}
+
+// Ctrl-C while a large mesh is being imported (in the sandbox's child): the same exit code 130
+// at once, not the import's timeout a minute later.
+TEST(bad_inputs, interrupted_mesh_import_stops_at_once) {
+  const std::string dir = test::output_dir("interrupted_import");
+  {
+    // A grid of 2 million triangles, about 60 MB: some seconds of importing.
+    std::ofstream obj(dir + "/grid.obj");
+    constexpr int n = 1000;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) obj << "v " << i << " " << j << " 0\n";
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
+        obj << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+      }
+    }
+  }
+  std::ofstream(dir + "/scene.json") << R"({"format": "raystep-scene", "version": 1,
+    "camera": { "position": [500, 500, 900], "look_at": [500, 500, 0], "width": 16, "height": 12 },
+    "materials": [ { "name": "m" } ], "objects": [ { "material": "m", "mesh": { "file": "grid.obj" } } ] })";
+  std::vector<std::string> args = {
+      test::bin_path("raystep"), "render", dir + "/scene.json", "-q", "-o", dir + "/out.png"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // startup, then into the import
+  const auto pressed = std::chrono::steady_clock::now();
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_LT(seconds, 3.0) << "Ctrl-C waited for the import";
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
 }
 
 }  // namespace
