@@ -38,17 +38,19 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
         return !opaque;
       },
       counts, observer);
-  if (opaque) {
-    r.transmittance = 0.0;
-    for (const auto& c : crossings) r.blockers.push_back(c.triangle);
-    std::sort(r.blockers.begin(), r.blockers.end());
-    return r;
-  }
   // Along the ray, in a fixed order, so that every accelerator multiplies the same numbers in
-  // the same order and the result is the same to the last bit.
+  // the same order and the result is the same to the last bit; and so that the blockers are
+  // listed nearest first, stopped by an opaque surface or not (docs/ray-tree-format.md).
   std::sort(crossings.begin(), crossings.end(), [](const FeelerCrossing& a, const FeelerCrossing& b) {
     return a.t < b.t || (a.t == b.t && a.triangle < b.triangle);
   });
+  if (opaque) {
+    // Which crossings were found before the search stopped depends on the accelerator's order;
+    // none lets light through, whatever they are.
+    r.transmittance = 0.0;
+    for (const auto& c : crossings) r.blockers.push_back(c.triangle);
+    return r;
+  }
   return plugged::combine_crossings(crossings);
 }
 
