@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "plugins/plug_ins.hpp"
 
 namespace raystep {
@@ -21,7 +22,26 @@ TextureSampler::TextureSampler(const Scene& scene, TextureFilter filter)
     // plain image files ("automip"), belong to this render.
     system_->ts = OIIO::TextureSystem::create(false);
     system_->ts->attribute("automip", 1);
-    for (const auto& t : scene.textures) system_->names.emplace_back(t.path);
+    // The texture system opens each file again, by its name, with the reader its extension
+    // names. Without this it would try every other reader on a file that reader refuses (a
+    // PNG named .jpg, or a file changed since read_image checked it), which on some inputs
+    // never ends (issue 11). read_image itself picks the reader by the file's first bytes.
+    OIIO::attribute("try_all_readers", 0);
+    for (const auto& t : scene.textures) {
+      system_->names.emplace_back(t.path);
+      int readable = 0;
+      system_->ts->get_texture_info(system_->names.back(), 0, OIIO::ustring("exists"), OIIO::TypeInt,
+                                    &readable);
+      if (!readable) {
+        const std::string error = system_->ts->geterror();
+        throw InputError(t.path, "",
+                         "a texture the mipmap filter can open by its extension (OpenImageIO's "
+                         "texture system chooses the reader by the name; --texture-filter nearest "
+                         "reads any)",
+                         "a file the reader of its extension cannot read" +
+                             (error.empty() ? std::string() : ": " + excerpt(error, 200)));
+      }
+    }
   }
 }
 

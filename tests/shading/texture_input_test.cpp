@@ -145,5 +145,28 @@ TEST(texture_input, non_finite_uv_stays_inside_the_texture) {
   }
 }
 
+// The mipmap filter's texture system opens the file again by its name, with the reader its
+// extension names and no other (try_all_readers off): a PNG named .jpg, which read_image reads
+// by its first bytes, is refused with a message when the sampler is made, not sampled as black
+// or handed to every reader in turn.
+TEST(texture_input, the_mipmap_filter_refuses_a_file_its_extension_misnames) {
+  const std::string dir = test::output_dir("texture_input_misnamed");
+  Image texels(4, 4, Color(0.5));
+  write_image(dir + "/t.png", texels);
+  std::filesystem::copy_file(dir + "/t.png", dir + "/t.jpg");
+  Scene scene;
+  scene.textures.push_back({dir + "/t.jpg", read_image(dir + "/t.jpg")});
+  EXPECT_NO_THROW(TextureSampler(scene, TextureFilter::nearest));
+  try {
+    const TextureSampler mipmap(scene, TextureFilter::mipmap);
+    ADD_FAILURE() << "a PNG named .jpg was accepted by the mipmap filter";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--texture-filter nearest reads any"), std::string::npos)
+        << e.what();
+  }
+  scene.textures[0].path = dir + "/t.png";
+  EXPECT_NO_THROW(TextureSampler(scene, TextureFilter::mipmap));
+}
+
 }  // namespace
 }  // namespace raystep
