@@ -141,7 +141,9 @@ TEST(output_safety, refuses_anything_but_a_regular_file) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
   }
-  if (have_device) EXPECT_TRUE(fs::is_character_file(device));
+  if (have_device) {
+    EXPECT_TRUE(fs::is_character_file(device));
+  }
   EXPECT_EQ(read_all(victim), "precious");
   EXPECT_TRUE(fs::is_symlink(f.dir + "/link.json"));
   EXPECT_TRUE(fs::is_symlink(f.dir + "/dangling.png"));
