@@ -18,6 +18,7 @@
 
 #include "support/paths.hpp"
 #include "support/run.hpp"
+#include "support/sanitizer.hpp"
 
 extern char** environ;
 
@@ -316,22 +317,8 @@ TEST(output_safety, a_path_that_is_not_utf8_is_no_json_error) {
 
 // A ray tree too large for memory (glass between mirrors doubles the rays each generation) is
 // bad input -- lower --depth -- not a crash, and it leaves no partial file.
-// AddressSanitizer maps terabytes of shadow memory at start, so under `ulimit -v` the program
-// cannot even start (the asan preset): there the memory limit cannot be tested this way.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 TEST(output_safety, a_ray_tree_too_large_for_memory_is_a_clear_error) {
-  if (kAddressSanitizer)
+  if (test::kAddressSanitizer)
     GTEST_SKIP() << "ulimit -v leaves no room for AddressSanitizer's shadow memory";
   const std::string dir = test::output_dir("output_safety_memory");
   std::ofstream(dir + "/hall.json") << R"({

@@ -14,6 +14,7 @@
 #include "scene/mesh_import.hpp"
 #include "scene/sandbox.hpp"
 #include "support/paths.hpp"
+#include "support/sanitizer.hpp"
 
 namespace raystep {
 namespace {
@@ -132,6 +133,8 @@ TEST(mesh_limits, a_material_library_that_is_a_fifo_is_not_waited_for) {
 }
 
 TEST(mesh_limits, the_importer_has_a_memory_limit_it_names) {
+  if (test::kAddressSanitizer)
+    GTEST_SKIP() << "AddressSanitizer aborts on a failed allocation instead of throwing";
   try {
     run_sandboxed(
         "huge.obj",
