@@ -189,6 +189,58 @@ void check_ply(const InputFile& file, int64_t max_triangles) {
   check_counts(file, "the header", vertices, faces, max_triangles);
 }
 
+// The body of a text OFF file, line by line after its counts (at line `counts_line`): each
+// vertex three finite numbers (more may follow: a colour, a normal), each face its corner count
+// and that many indices of vertices, and as many of each as the counts say. assimp's OFF reader
+// trusts the file and fails an assertion when a line is not so (found by the mesh-import
+// fuzzer: a vertex "1 0 .3ds1", a count cut by a NUL byte), so raystep reads it first.
+void check_off_body(const InputFile& file, int64_t counts_line, int64_t vertices, int64_t faces) {
+  int64_t vertices_seen = 0, faces_seen = 0;
+  auto number = [](std::string_view word, double& x) {
+    const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), x);
+    return error == std::errc() && end == word.data() + word.size() && std::isfinite(x);
+  };
+  for_each_line(file, [&](std::string_view text, int64_t line) {
+    if (line <= counts_line) return;
+    std::string_view rest = trim_left(text);
+    if (rest.empty() || rest.front() == '#' || rest.front() == '\r') return;
+    if (vertices_seen < vertices) {
+      for (int k = 0; k < 3; ++k) {
+        double x = 0.0;
+        const std::string_view word = next_word(rest);
+        if (!number(word, x)) {
+          throw InputError(file.path(), line_place(line), "a vertex: three finite numbers x y z",
+                           "\"" + excerpt(std::string(text)) + "\"");
+        }
+      }
+      ++vertices_seen;
+    } else if (faces_seen < faces) {
+      const int64_t corners = parse_count(next_word(rest));
+      if (corners < 1 || corners > vertices) {
+        throw InputError(file.path(), line_place(line),
+                         "a face: its number of corners (1 to " + std::to_string(vertices) +
+                             "), then their vertex indices",
+                         "\"" + excerpt(std::string(text)) + "\"");
+      }
+      for (int64_t k = 0; k < corners; ++k) {
+        const int64_t index = parse_count(next_word(rest));
+        if (index < 0 || index >= vertices) {
+          throw InputError(file.path(), line_place(line),
+                           "vertex indices from 0 to " + std::to_string(vertices - 1),
+                           "\"" + excerpt(std::string(text)) + "\"");
+        }
+      }
+      ++faces_seen;
+    }
+  });
+  if (vertices_seen < vertices || faces_seen < faces) {
+    throw InputError(file.path(), "the header",
+                     "as many vertex and face lines as the counts say (" + std::to_string(vertices) +
+                         " and " + std::to_string(faces) + ")",
+                     std::to_string(vertices_seen) + " and " + std::to_string(faces_seen));
+  }
+}
+
 void check_off(const InputFile& file, int64_t max_triangles) {
   // "OFF" (or COFF, NOFF, STOFF, ...), then "vertices faces edges", on the same line or on the
   // first line after it that is neither empty nor a comment. The importer also takes a file
@@ -196,7 +248,9 @@ void check_off(const InputFile& file, int64_t max_triangles) {
   // "\n3 5\n5 \n" made assimp abort), so that is read too.
   std::istringstream lines(file.head(64 * 1024));
   bool keyword = false;
+  int64_t line_number = 0;
   for (std::string line; std::getline(lines, line);) {
+    ++line_number;
     std::string_view rest(line);
     if (!keyword) {
       const std::string_view blank = trim_left(rest);
@@ -211,7 +265,11 @@ void check_off(const InputFile& file, int64_t max_triangles) {
     rest = trim_left(rest);
     if (rest.empty() || rest.front() == '#' || rest.front() == '\r') continue;
     const int64_t vertices = parse_count(next_word(rest)), faces = parse_count(next_word(rest));
-    if (vertices < 0 || faces < 0) return;  // the importer's message says what is wrong
+    if (rest.rfind("BINARY", 0) == 0) return;  // "OFF BINARY": the importer's own reader
+    if (vertices < 0 || faces < 0) {
+      throw InputError(file.path(), line_place(line_number),
+                       "the counts \"vertices faces edges\" as whole numbers", "\"" + excerpt(line) + "\"");
+    }
     check_counts(file, "the header", vertices, faces, max_triangles);
     // Text needs at least 6 bytes a vertex ("0 0 0 ") and 2 a face ("0 "): assimp's OFF
     // reader trusts the counts and fails an assertion when the faces are not there.
@@ -221,6 +279,7 @@ void check_off(const InputFile& file, int64_t max_triangles) {
                        std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                            " faces");
     }
+    check_off_body(file, line_number, vertices, faces);
     return;
   }
 }

@@ -99,6 +99,18 @@ TEST(mesh_limits, off_counts_are_checked_with_or_without_the_keyword) {
     EXPECT_EQ(e.place(), "the header");
     EXPECT_NE(e.expected().find("can hold"), std::string::npos) << e.what();
   }
+  // Found by the fuzzer as well: a vertex that is no number, a count cut by a NUL byte, and a
+  // face naming a vertex that is not there. Each is refused at its line.
+  const std::pair<std::string, std::string> bodies[] = {
+      {std::string("OFF\n3 1 0\n0 0 0\n1 0 .3ds1 0\n3 0 1 2\n"), "line 4"},
+      {std::string("OFF\n3 1\0v 0  00\nv 1 4 0\n\n 0\n3 0 1 2\n", 30), "line 2"},
+      {std::string("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), "line 6"},
+      {std::string("OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "the header"},
+  };
+  for (const auto& [text, place] : bodies) {
+    const InputError e = import_error(write_file("body.off", text), 1000);
+    EXPECT_EQ(e.place(), place) << e.what();
+  }
   // An honest file without the keyword still imports.
   EXPECT_NO_THROW(import_mesh_in_process(
       write_file("plain.off", "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), 1000));
