@@ -11,7 +11,6 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
-#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -25,11 +24,11 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // SAH constants, in units of one triangle test.
 constexpr float kNodeCost = 1.0f, kTriCost = 1.0f;
-constexpr uint32_t kMaxLeaf = 4;       // a node this small becomes a leaf when SAH says so
-constexpr uint32_t kHardLeaf = 16;     // ... and always when no split separates its centroids
-constexpr int kMedianDepth = 96;       // from this depth on, median splits (bounds the depth)
-constexpr int kStackSize = 3 * 128;    // 3 entries per level of the 4-wide tree, which is no
-                                       // deeper than the binary one: kMedianDepth + log2(n)
+constexpr uint32_t kMaxLeaf = 4;           // a node this small becomes a leaf when SAH says so
+constexpr uint32_t kHardLeaf = 16;         // ... and always when no split separates its centroids
+constexpr int kMedianDepth = 96;           // from this depth on, median splits (bounds the depth)
+constexpr int kStackSize = 3 * 128;        // 3 entries per level of the 4-wide tree, which is no
+                                           // deeper than the binary one: kMedianDepth + log2(n)
 constexpr uint32_t kParallelGrain = 4096;  // subtrees below this size are built by one task
 // A child reference (Node4::child): a node's index, or a leaf: kLeafBit, its first triangle
 // shifted by kCountBits, and its count minus 1 (so at most 16 triangles, 2^27 in all).
@@ -74,7 +73,8 @@ struct Prim {
   glm::vec3 hi;
   uint32_t pad;
   glm::vec3 c2() const {
-    return glm::clamp(lo, -kCentroidLimit, kCentroidLimit) + glm::clamp(hi, -kCentroidLimit, kCentroidLimit);
+    return glm::clamp(lo, -kCentroidLimit, kCentroidLimit) +
+           glm::clamp(hi, -kCentroidLimit, kCentroidLimit);
   }
 };
 
@@ -144,7 +144,7 @@ class Splitter {
   static constexpr uint32_t kLeafMarker = 0xFFFFFFFFu;
 
  private:
-  static constexpr int kBins = 32;          // bins of a large node (half as many below 4096)
+  static constexpr int kBins = 32;             // bins of a large node (half as many below 4096)
   static constexpr uint32_t kSweepBelow = 16;  // nodes this small get the exact sweep
 
   static void set_box(BinNode& n, const Box& b) {
@@ -273,7 +273,8 @@ class Splitter {
     for (int k = 0; k < 3; ++k) {
       if (!(t.cbox.hi[k] > t.cbox.lo[k])) continue;
       for (uint32_t i = 0; i < count; ++i) order[i] = uint8_t(i);
-      std::sort(order, order + count, [&](uint8_t a, uint8_t b) { return before(first[a], first[b], k); });
+      std::sort(order, order + count,
+                [&](uint8_t a, uint8_t b) { return before(first[a], first[b], k); });
       Box acc;
       for (uint32_t i = count; i-- > 1;) {
         acc.lo = glm::min(acc.lo, first[order[i]].lo);
@@ -299,8 +300,10 @@ class Splitter {
     std::sort(first, first + count, [&](const Prim& a, const Prim& b) { return before(a, b, k); });
     mid = t.begin + best_split;
     for (uint32_t i = 0; i < count; ++i) {
-      if (i < best_split) grow(lbox, lc, first[i]);
-      else grow(rbox, rc, first[i]);
+      if (i < best_split)
+        grow(lbox, lc, first[i]);
+      else
+        grow(rbox, rc, first[i]);
     }
     return true;
   }
@@ -354,7 +357,6 @@ void parallel_or_serial(int threads, size_t n, size_t grain, const F& f) {
                     [&](const tbb::blocked_range<size_t>& r) { f(r.begin(), r.end()); });
 }
 
-
 }  // namespace
 
 Bvh::Bvh(const Scene& scene, int threads) {
@@ -365,7 +367,8 @@ Bvh::Bvh(const Scene& scene, int threads) {
   } else {
     build(scene, 0);
   }
-  stats_.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  stats_.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stats_.build_threads = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
 }
 
@@ -398,8 +401,9 @@ void Bvh::build(const Scene& scene, int threads) {
     root.box.hi = glm::max(root.box.hi, p.hi);
     root.cbox.grow(p.c2());
   }
-  scene_scale_ = std::max({std::abs(root.box.lo.x), std::abs(root.box.lo.y), std::abs(root.box.lo.z),
-                           std::abs(root.box.hi.x), std::abs(root.box.hi.y), std::abs(root.box.hi.z)});
+  scene_scale_ =
+      std::max({std::abs(root.box.lo.x), std::abs(root.box.lo.y), std::abs(root.box.lo.z),
+                std::abs(root.box.hi.x), std::abs(root.box.hi.y), std::abs(root.box.hi.z)});
 
   // 1. The binary tree. Its top: a node splits its triangles, then its two halves are split
   // at the same time (TBB tasks), down to subtrees small enough for one task each; those
@@ -463,7 +467,8 @@ void Bvh::build(const Scene& scene, int threads) {
     place(*t.right, l + 1);
   };
   place(top, 0);
-  std::sort(jobs.begin(), jobs.end(), [](const Task& a, const Task& b) { return a.begin < b.begin; });
+  std::sort(jobs.begin(), jobs.end(),
+            [](const Task& a, const Task& b) { return a.begin < b.begin; });
   std::vector<std::vector<BinNode>> local(jobs.size());
   auto build_job = [&](size_t j) {
     Splitter s(prims);
@@ -500,7 +505,8 @@ void Bvh::build(const Scene& scene, int threads) {
   {
     const double root_area = std::max(area(bin[0]), 1e-30f);
     double cost = 0.0;
-    for (const BinNode& nd : bin) cost += area(nd) / root_area * (nd.count ? kTriCost * nd.count : kNodeCost);
+    for (const BinNode& nd : bin)
+      cost += area(nd) / root_area * (nd.count ? kTriCost * nd.count : kNodeCost);
     stats_.sah_cost = cost;
   }
 
@@ -685,12 +691,11 @@ inline std::optional<TriangleHit> frame_test(const FrameRows& f, const Bvh::Tri&
                                      {cx, cy, f.row(2, t.c)});
 }
 
-
 }  // namespace
 
 template <int kOctant, bool kOrdered, class OnHit>
-void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max, TraversalCounts& counts,
-                          OnHit& on_hit) const {
+void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max,
+                          TraversalCounts& counts, OnHit& on_hit) const {
   const FrameRows frame(query.frame);
   double limit_d = t_max;
   float limit = box_limit(limit_d, r.pad);
@@ -786,18 +791,27 @@ void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max, 
 }
 
 template <bool kOrdered, class OnHit>
-void Bvh::traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const {
+void Bvh::traverse(const RayQuery& query, double t_max, TraversalCounts& counts,
+                   OnHit&& on_hit) const {
   if (nodes_.empty()) return;
   const BoxRay r = make_box_ray(query.ray, scene_scale_);
   switch (r.octant) {
-    case 0: return traverse_octant<0, kOrdered>(query, r, t_max, counts, on_hit);
-    case 1: return traverse_octant<1, kOrdered>(query, r, t_max, counts, on_hit);
-    case 2: return traverse_octant<2, kOrdered>(query, r, t_max, counts, on_hit);
-    case 3: return traverse_octant<3, kOrdered>(query, r, t_max, counts, on_hit);
-    case 4: return traverse_octant<4, kOrdered>(query, r, t_max, counts, on_hit);
-    case 5: return traverse_octant<5, kOrdered>(query, r, t_max, counts, on_hit);
-    case 6: return traverse_octant<6, kOrdered>(query, r, t_max, counts, on_hit);
-    default: return traverse_octant<7, kOrdered>(query, r, t_max, counts, on_hit);
+    case 0:
+      return traverse_octant<0, kOrdered>(query, r, t_max, counts, on_hit);
+    case 1:
+      return traverse_octant<1, kOrdered>(query, r, t_max, counts, on_hit);
+    case 2:
+      return traverse_octant<2, kOrdered>(query, r, t_max, counts, on_hit);
+    case 3:
+      return traverse_octant<3, kOrdered>(query, r, t_max, counts, on_hit);
+    case 4:
+      return traverse_octant<4, kOrdered>(query, r, t_max, counts, on_hit);
+    case 5:
+      return traverse_octant<5, kOrdered>(query, r, t_max, counts, on_hit);
+    case 6:
+      return traverse_octant<6, kOrdered>(query, r, t_max, counts, on_hit);
+    default:
+      return traverse_octant<7, kOrdered>(query, r, t_max, counts, on_hit);
   }
 }
 

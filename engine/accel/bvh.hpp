@@ -64,7 +64,9 @@ struct AlignedAllocator {
   AlignedAllocator() = default;
   template <class U>
   AlignedAllocator(const AlignedAllocator<U, kAlign>&) {}
-  T* allocate(size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign))); }
+  T* allocate(size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign)));
+  }
   void deallocate(T* p, size_t) { ::operator delete(p, std::align_val_t(kAlign)); }
   friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) { return true; }
 };
@@ -94,10 +96,10 @@ struct BvhStats {
   size_t nodes = 0, leaves = 0;  // 4-wide nodes; leaves (runs of triangles)
   int depth = 0;                 // levels of 4-wide nodes below the root
   double build_seconds = 0.0;
-  size_t bytes = 0;           // nodes + triangle copies + index
-  size_t largest_leaf = 0;    // triangles in the fullest leaf
-  double sah_cost = 0.0;      // the binary tree's SAH cost, in triangle tests per ray through the root
-  int build_threads = 1;      // threads the build used
+  size_t bytes = 0;         // nodes + triangle copies + index
+  size_t largest_leaf = 0;  // triangles in the fullest leaf
+  double sah_cost = 0.0;  // the binary tree's SAH cost, in triangle tests per ray through the root
+  int build_threads = 1;  // threads the build used
 };
 
 class Bvh final : public Accelerator {
@@ -135,20 +137,22 @@ class Bvh final : public Accelerator {
   // nodes()[0] is the root.
   const NodeArray& nodes() const { return nodes_; }
   // Leaf order -> scene triangle.
-  const std::vector<uint32_t, UninitialisedAllocator<uint32_t>>& triangle_order() const { return index_; }
+  const std::vector<uint32_t, UninitialisedAllocator<uint32_t>>& triangle_order() const {
+    return index_;
+  }
 
  private:
   void build(const Scene& scene, int threads);
   template <bool kOrdered, class OnHit>
   void traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const;
   template <int kOctant, bool kOrdered, class OnHit>
-  void traverse_octant(const RayQuery& query, const BoxRay& ray, double t_max, TraversalCounts& counts,
-                       OnHit& on_hit) const;
+  void traverse_octant(const RayQuery& query, const BoxRay& ray, double t_max,
+                       TraversalCounts& counts, OnHit& on_hit) const;
 
   NodeArray nodes_;
   std::vector<Tri, UninitialisedAllocator<Tri>> tris_;
   std::vector<uint32_t, UninitialisedAllocator<uint32_t>> index_;  // leaf order -> scene triangle
-  float scene_scale_ = 0.0f;     // the largest |coordinate| of the scene (for the error bound)
+  float scene_scale_ = 0.0f;  // the largest |coordinate| of the scene (for the error bound)
   BvhStats stats_;
 };
 

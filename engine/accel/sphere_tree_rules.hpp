@@ -29,7 +29,9 @@ int octant_of(const Vec3& triangle_center, const Vec3& node_center);
 
 // A triangle is "big" for a node when its sphere's radius exceeds a quarter of the node's: it
 // stays in the node's own list instead of going down to an octant.
-inline bool is_big_for_node(double triangle_radius, double node_radius) { return triangle_radius > node_radius / 4; }
+inline bool is_big_for_node(double triangle_radius, double node_radius) {
+  return triangle_radius > node_radius / 4;
+}
 
 // The stop rule: a node stays a leaf when it holds one triangle or none, or when splitting makes
 // no progress: one octant would receive every triangle the node tried to send down (to_split,

@@ -3,8 +3,8 @@
 namespace raystep {
 
 namespace {
-std::string compose(const std::string& file, const std::string& place,
-                    const std::string& expected, const std::string& found) {
+std::string compose(const std::string& file, const std::string& place, const std::string& expected,
+                    const std::string& found) {
   std::string message = file.empty() ? std::string("<input>") : file;
   if (!place.empty()) message += ": at " + place;
   message += ": expected " + expected;
@@ -21,8 +21,7 @@ std::string excerpt(const std::string& text, size_t max_chars) {
   return text.substr(0, cut) + "... (" + std::to_string(text.size()) + " bytes)";
 }
 
-InputError::InputError(std::string file, std::string place, std::string expected,
-                       std::string found)
+InputError::InputError(std::string file, std::string place, std::string expected, std::string found)
     : std::runtime_error(compose(file, place, expected, found)),
       file_(std::move(file)),
       place_(std::move(place)),

@@ -97,13 +97,14 @@ std::optional<ImageFormat> image_format(const std::string& head, const std::stri
     return ImageFormat{"tiff", 0};
   }
   if (starts("\x76\x2f\x31\x01"sv)) return ImageFormat{"openexr", 0};
-  if (starts("BM"sv)) return ImageFormat{"bmp", 256};          // run lengths up to 255
+  if (starts("BM"sv)) return ImageFormat{"bmp", 256};  // run lengths up to 255
   if (starts("#?RADIANCE"sv) || starts("#?RGBE"sv)) return ImageFormat{"hdr", 128};
   if (head.size() >= 2 && head[0] == 'P' && std::strchr("123456fF", head[1]) != nullptr) {
-    return ImageFormat{"pnm", 8};                                // 1 bit a pixel at most
+    return ImageFormat{"pnm", 8};  // 1 bit a pixel at most
   }
   if (starts("GIF87a"sv) || starts("GIF89a"sv)) return ImageFormat{"gif", 0};
-  if (starts("RIFF"sv) && head.size() >= 12 && head.compare(8, 4, "WEBP") == 0) return ImageFormat{"webp", 0};
+  if (starts("RIFF"sv) && head.size() >= 12 && head.compare(8, 4, "WEBP") == 0)
+    return ImageFormat{"webp", 0};
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   if (ext == ".tga" || ext == ".tpic") return ImageFormat{"targa", 128};
@@ -114,7 +115,8 @@ std::string hex_bytes(const std::string& bytes) {
   std::string out;
   char buffer[4];
   for (size_t i = 0; i < std::min<size_t>(bytes.size(), 8); ++i) {
-    std::snprintf(buffer, sizeof buffer, "%s%02x", i ? " " : "", static_cast<unsigned char>(bytes[i]));
+    std::snprintf(buffer, sizeof buffer, "%s%02x", i ? " " : "",
+                  static_cast<unsigned char>(bytes[i]));
     out += buffer;
   }
   return out.empty() ? "an empty file" : "first bytes " + out;
@@ -123,7 +125,8 @@ std::string hex_bytes(const std::string& bytes) {
 // OpenImageIO's messages name the path it was given, /dev/fd/N: name the user's file instead.
 std::string reader_error(std::string message, const InputFile& file) {
   const std::string alias = file.fd_path();
-  for (size_t at; (at = message.find(alias)) != std::string::npos;) message.replace(at, alias.size(), file.path());
+  for (size_t at; (at = message.find(alias)) != std::string::npos;)
+    message.replace(at, alias.size(), file.path());
   return message.empty() ? "an error without a message" : message;
 }
 
@@ -135,7 +138,8 @@ Image read_image(const std::string& path, int max_side, int64_t max_bytes) {
   const std::string head = file.head(16);
   const auto format = image_format(head, path);
   if (!format) {
-    throw InputError(path, "", "an image file (PNG, JPEG, TIFF, OpenEXR, BMP, HDR, PNM, GIF, WebP, Targa)",
+    throw InputError(path, "",
+                     "an image file (PNG, JPEG, TIFF, OpenEXR, BMP, HDR, PNM, GIF, WebP, Targa)",
                      hex_bytes(head));
   }
   auto in = OIIO::ImageInput::create(format->reader);
