@@ -15,8 +15,8 @@
 #include <tuple>
 
 #include "core/error.hpp"
-#include "core/whole_number.hpp"
 #include "core/output_target.hpp"
+#include "core/whole_number.hpp"
 #include "display.hpp"
 #include "export_vtp.hpp"
 #include "scene_link.hpp"

@@ -116,7 +116,6 @@ class Value {
   const std::string& file_;
 };
 
-
 constexpr int64_t kMaxIndex = std::numeric_limits<int32_t>::max();
 
 RayKind read_kind(const Value& v) {
@@ -468,9 +467,9 @@ PixelTree read_pixel(const Value& p, const TreeFile& t) {
 // The members a header must have before the pixels can be read one by one (the writer puts
 // them all before "pixels").
 bool has_header(const json& members) {
-  for (const char* key : {"format", "version", "scene", "command", "options", "camera", "image",
-                          "background", "ambient", "lights", "objects", "materials",
-                          "triangle_count", "spheres"}) {
+  for (const char* key :
+       {"format", "version", "scene", "command", "options", "camera", "image", "background",
+        "ambient", "lights", "objects", "materials", "triangle_count", "spheres"}) {
     if (!members.contains(key)) return false;
   }
   return true;
@@ -506,7 +505,8 @@ TreeFile parse_tree(const std::string& text, const std::string& file) {
         t = read_header(Value(header, "", file), file);
         streaming = true;
       }
-      t.pixels.push_back(read_pixel(Value(parsed, "/pixels/" + std::to_string(next_pixel++), file), t));
+      t.pixels.push_back(
+          read_pixel(Value(parsed, "/pixels/" + std::to_string(next_pixel++), file), t));
       return false;  // drop it from the document
     }
     const bool member_done = depth == 1 && (event == json::parse_event_t::value ||
@@ -536,7 +536,8 @@ TreeFile parse_tree(const std::string& text, const std::string& file) {
     const auto pixel_values = pixels.items();
     for (const auto& p : pixel_values) t.pixels.push_back(read_pixel(p, t));
   }
-  if (t.pixels.empty()) Value(doc, "", file).at("pixels").fail("at least one pixel", "an empty array");
+  if (t.pixels.empty())
+    Value(doc, "", file).at("pixels").fail("at least one pixel", "an empty array");
   return t;
 }
 

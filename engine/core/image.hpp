@@ -43,7 +43,8 @@ void write_image(const std::string& path, const Image& image);
 // each side at most `max_side`, the pixels as stored (width x height x channels x bytes per
 // channel) at most `max_bytes`, and, for formats whose compression has a known best ratio,
 // no more than a file of its size can hold. Throws InputError naming the file otherwise.
-Image read_image(const std::string& path, int max_side = 1 << 30, int64_t max_bytes = int64_t{1} << 40);
+Image read_image(const std::string& path, int max_side = 1 << 30,
+                 int64_t max_bytes = int64_t{1} << 40);
 
 // True when OpenImageIO has a writer for the extension of `path`.
 bool can_write_image(const std::string& path);

@@ -25,9 +25,12 @@ struct Container {
 std::string pointer_token(const std::string& key) {
   std::string out;
   for (char c : excerpt(key)) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -71,14 +74,25 @@ std::string decoded_name(const std::string& raw) {
     }
     const char e = raw[++i];
     switch (e) {
-      case 'b': out += '\b'; break;
-      case 'f': out += '\f'; break;
-      case 'n': out += '\n'; break;
-      case 'r': out += '\r'; break;
-      case 't': out += '\t'; break;
+      case 'b':
+        out += '\b';
+        break;
+      case 'f':
+        out += '\f';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 't':
+        out += '\t';
+        break;
       case 'u': {
         if (i + 4 >= raw.size()) return raw;  // cut short: the parser reports it
-        unsigned code = static_cast<unsigned>(std::strtoul(raw.substr(i + 1, 4).c_str(), nullptr, 16));
+        unsigned code =
+            static_cast<unsigned>(std::strtoul(raw.substr(i + 1, 4).c_str(), nullptr, 16));
         i += 4;
         // A surrogate pair is one character.
         if (code >= 0xD800 && code < 0xDC00 && i + 6 < raw.size() && raw[i + 1] == '\\' &&
@@ -93,7 +107,8 @@ std::string decoded_name(const std::string& raw) {
         append_utf8(out, code);
         break;
       }
-      default: out += e;  // \" \\ \/
+      default:
+        out += e;  // \" \\ \/
     }
   }
   return out;
@@ -102,7 +117,9 @@ std::string decoded_name(const std::string& raw) {
 // RFC 8259 asks for UTF-8. The first two bytes of a JSON text tell UTF-16 and UTF-32 apart,
 // with or without a byte-order mark, since its first character is ASCII.
 void check_encoding(const std::string& text, const std::string& file) {
-  auto byte = [&](size_t i) { return i < text.size() ? static_cast<unsigned char>(text[i]) : 0x100u; };
+  auto byte = [&](size_t i) {
+    return i < text.size() ? static_cast<unsigned char>(text[i]) : 0x100u;
+  };
   std::string found;
   if (byte(0) == 0xFF && byte(1) == 0xFE) {
     found = byte(2) == 0 && byte(3) == 0 ? "UTF-32 text (little-endian, with a byte-order mark)"
@@ -133,8 +150,10 @@ size_t check_number(const std::string& text, size_t i, const std::string& file,
   for (; i < text.size(); ++i) {
     const char c = text[i];
     if (c >= '0' && c <= '9') {
-      if (in_mantissa && !after_point) ++digits_before_point;
-      else if (!in_mantissa && exponent < 100000) exponent = exponent * 10 + (c - '0');
+      if (in_mantissa && !after_point)
+        ++digits_before_point;
+      else if (!in_mantissa && exponent < 100000)
+        exponent = exponent * 10 + (c - '0');
     } else if (c == '.' && in_mantissa) {
       after_point = true;
     } else if ((c == 'e' || c == 'E') && in_mantissa) {
@@ -199,9 +218,10 @@ void check_json_text(const std::string& text, const std::string& file, int max_d
       case '{':
       case '[':
         if (static_cast<int>(open.size()) >= max_depth) {
-          throw InputError(file, place(i),
-                           "arrays and objects nested at most " + std::to_string(max_depth) + " deep",
-                           "deeper nesting");
+          throw InputError(
+              file, place(i),
+              "arrays and objects nested at most " + std::to_string(max_depth) + " deep",
+              "deeper nesting");
         }
         open.emplace_back();
         open.back().is_object = c == '{';
@@ -216,14 +236,18 @@ void check_json_text(const std::string& text, const std::string& file, int max_d
         break;
       case ',':
         if (!open.empty()) {
-          if (open.back().is_object) open.back().expecting_key = true;
-          else ++open.back().index;
+          if (open.back().is_object)
+            open.back().expecting_key = true;
+          else
+            ++open.back().index;
         }
         ++i;
         break;
       default:
-        if (c == '-' || (c >= '0' && c <= '9')) i = check_number(text, i, file, open);
-        else ++i;
+        if (c == '-' || (c >= '0' && c <= '9'))
+          i = check_number(text, i, file, open);
+        else
+          ++i;
     }
   }
 }

@@ -56,7 +56,8 @@ bool is_temp_name_of(const std::string& name, const std::string& final_path) {
   const std::string pattern = fs::path(temp_file_path(final_path)).filename().string();
   const size_t at = pattern.rfind("XXXXXX");
   if (name.size() != pattern.size() || name.compare(0, at, pattern, 0, at) != 0) return false;
-  if (name.compare(at + kSuffixLength, std::string::npos, pattern, at + kSuffixLength) != 0) return false;
+  if (name.compare(at + kSuffixLength, std::string::npos, pattern, at + kSuffixLength) != 0)
+    return false;
   for (size_t i = at; i < at + kSuffixLength; ++i) {
     if (!std::strchr(kLetters, name[i])) return false;
   }

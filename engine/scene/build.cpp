@@ -52,7 +52,8 @@ Mesh inline_mesh(const InlineMesh& in, const std::map<std::string, uint32_t>& lo
     }
   }
   m.triangles = in.triangles;
-  for (const auto& name : in.triangle_materials) m.triangle_material.push_back(local_material.at(name));
+  for (const auto& name : in.triangle_materials)
+    m.triangle_material.push_back(local_material.at(name));
   return m;
 }
 
@@ -89,11 +90,13 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
           // The limits are checked from the file's header, before the pixels are read.
           image = read_image(path, limits::kMaxTextureSide, limits::kMaxTextureBytes);
         } catch (const InputError& e) {
-          throw InputError(d.file, at, e.expected(),
-                           "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " + e.found());
+          throw InputError(
+              d.file, at, e.expected(),
+              "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " + e.found());
         } catch (const std::bad_alloc&) {
-          throw InputError(d.file, at, "a texture that fits in memory (at most " +
-                                           std::to_string(limits::kMaxTextureSide) + " texels a side)",
+          throw InputError(d.file, at,
+                           "a texture that fits in memory (at most " +
+                               std::to_string(limits::kMaxTextureSide) + " texels a side)",
                            "'" + path + "': out of memory while reading it");
         }
         scene.textures.push_back({path, std::move(image)});
@@ -135,13 +138,13 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
       try {
         mesh = import_mesh(path, room);
       } catch (const InputError& e) {
-        throw InputError(d.file, place + "/mesh/file", e.expected(),
-                         "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " +
-                             e.found());
+        throw InputError(
+            d.file, place + "/mesh/file", e.expected(),
+            "'" + path + "'" + (e.place().empty() ? "" : " at " + e.place()) + ": " + e.found());
       } catch (const std::bad_alloc&) {
         throw InputError(d.file, place + "/mesh/file",
-                         "a mesh that fits in memory (at most " + std::to_string(limits::kMaxTriangles) +
-                             " triangles in the scene)",
+                         "a mesh that fits in memory (at most " +
+                             std::to_string(limits::kMaxTriangles) + " triangles in the scene)",
                          "'" + path + "': out of memory while loading it");
       }
     } else if (const auto* s = std::get_if<Shape>(&od.geometry)) {
@@ -158,9 +161,11 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
       }
       mesh = inline_mesh(in, local_of_name, d.file, place);
     }
-    if (static_cast<int64_t>(scene.triangles.size() + mesh.triangles.size()) > limits::kMaxTriangles) {
-      throw InputError(d.file, place, "a scene of at most " + std::to_string(limits::kMaxTriangles) +
-                                          " triangles", std::to_string(scene.triangles.size() + mesh.triangles.size()));
+    if (static_cast<int64_t>(scene.triangles.size() + mesh.triangles.size()) >
+        limits::kMaxTriangles) {
+      throw InputError(d.file, place,
+                       "a scene of at most " + std::to_string(limits::kMaxTriangles) + " triangles",
+                       std::to_string(scene.triangles.size() + mesh.triangles.size()));
     }
 
     apply_transform(scene_move * transform_matrix(od.transform), mesh);

@@ -18,9 +18,12 @@ std::string format_number(double x) {
 std::string json_pointer_token(const std::string& key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -58,17 +61,23 @@ std::string describe_json(const nlohmann::json& v) {
   write_short(v, text, 40, 0);
   if (text.size() > 40) text = text.substr(0, 37) + "...";
   switch (v.type()) {
-    case nlohmann::json::value_t::null: return "null";
-    case nlohmann::json::value_t::boolean: return "boolean " + text;
-    case nlohmann::json::value_t::string: return "string " + text;
-    case nlohmann::json::value_t::array: return "array of " + std::to_string(v.size()) + ": " + text;
-    case nlohmann::json::value_t::object: return "object " + text;
+    case nlohmann::json::value_t::null:
+      return "null";
+    case nlohmann::json::value_t::boolean:
+      return "boolean " + text;
+    case nlohmann::json::value_t::string:
+      return "string " + text;
+    case nlohmann::json::value_t::array:
+      return "array of " + std::to_string(v.size()) + ": " + text;
+    case nlohmann::json::value_t::object:
+      return "object " + text;
     case nlohmann::json::value_t::number_float: {
       const double x = v.get<double>();
       if (!std::isfinite(x)) return "non-finite number " + format_number(x);
       return "number " + text;
     }
-    default: return "number " + text;
+    default:
+      return "number " + text;
   }
 }
 
@@ -171,7 +180,8 @@ Vec3 JsonReader::vec3() const {
   if (!j_.is_array() || j_.size() != 3) fail("an array of 3 numbers [x, y, z]");
   auto e = elements(3);
   Vec3 v;
-  for (int i = 0; i < 3; ++i) v[i] = e[i].number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+  for (int i = 0; i < 3; ++i)
+    v[i] = e[i].number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
   return v;
 }
 

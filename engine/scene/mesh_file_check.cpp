@@ -235,8 +235,8 @@ void check_off_body(const InputFile& file, int64_t counts_line, int64_t vertices
   });
   if (vertices_seen < vertices || faces_seen < faces) {
     throw InputError(file.path(), "the header",
-                     "as many vertex and face lines as the counts say (" + std::to_string(vertices) +
-                         " and " + std::to_string(faces) + ")",
+                     "as many vertex and face lines as the counts say (" +
+                         std::to_string(vertices) + " and " + std::to_string(faces) + ")",
                      std::to_string(vertices_seen) + " and " + std::to_string(faces_seen));
   }
 }
@@ -268,16 +268,17 @@ void check_off(const InputFile& file, int64_t max_triangles) {
     if (rest.rfind("BINARY", 0) == 0) return;  // "OFF BINARY": the importer's own reader
     if (vertices < 0 || faces < 0) {
       throw InputError(file.path(), line_place(line_number),
-                       "the counts \"vertices faces edges\" as whole numbers", "\"" + excerpt(line) + "\"");
+                       "the counts \"vertices faces edges\" as whole numbers",
+                       "\"" + excerpt(line) + "\"");
     }
     check_counts(file, "the header", vertices, faces, max_triangles);
     // Text needs at least 6 bytes a vertex ("0 0 0 ") and 2 a face ("0 "): assimp's OFF
     // reader trusts the counts and fails an assertion when the faces are not there.
     if (6 * vertices + 2 * faces > file.size()) {
-      throw InputError(file.path(), "the header",
-                       "counts a file of " + byte_count_words(file.size()) + " can hold",
-                       std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-                           " faces");
+      throw InputError(
+          file.path(), "the header",
+          "counts a file of " + byte_count_words(file.size()) + " can hold",
+          std::to_string(vertices) + " vertices and " + std::to_string(faces) + " faces");
     }
     check_off_body(file, line_number, vertices, faces);
     return;

@@ -1,13 +1,13 @@
 #include "scene/mesh_import.hpp"
 
-#include <assimp/IOStream.hpp>
-#include <assimp/IOSystem.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
+#include <assimp/Importer.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -33,11 +33,16 @@ class FileStream : public Assimp::IOStream {
  public:
   FileStream(FILE* f, int64_t size) : f_(f), size_(size) {}
   ~FileStream() override { std::fclose(f_); }
-  size_t Read(void* buffer, size_t size, size_t count) override { return std::fread(buffer, size, count, f_); }
+  size_t Read(void* buffer, size_t size, size_t count) override {
+    return std::fread(buffer, size, count, f_);
+  }
   size_t Write(const void*, size_t, size_t) override { return 0; }
   aiReturn Seek(size_t offset, aiOrigin origin) override {
-    const int whence = origin == aiOrigin_SET ? SEEK_SET : origin == aiOrigin_CUR ? SEEK_CUR : SEEK_END;
-    return ::fseeko(f_, static_cast<off_t>(offset), whence) == 0 ? aiReturn_SUCCESS : aiReturn_FAILURE;
+    const int whence = origin == aiOrigin_SET   ? SEEK_SET
+                       : origin == aiOrigin_CUR ? SEEK_CUR
+                                                : SEEK_END;
+    return ::fseeko(f_, static_cast<off_t>(offset), whence) == 0 ? aiReturn_SUCCESS
+                                                                 : aiReturn_FAILURE;
   }
   size_t Tell() const override { return static_cast<size_t>(::ftello(f_)); }
   size_t FileSize() const override { return static_cast<size_t>(size_); }
@@ -113,8 +118,11 @@ class VertexJoiner {
     return h ^ (h >> 29);
   }
   bool same(unsigned a, unsigned b) const {
-    auto eq = [](const aiVector3D& x, const aiVector3D& y, int n) { return std::memcmp(&x, &y, n * sizeof(float)) == 0; };
-    return eq(m_.mVertices[a], m_.mVertices[b], 3) && (!normals_ || eq(m_.mNormals[a], m_.mNormals[b], 3)) &&
+    auto eq = [](const aiVector3D& x, const aiVector3D& y, int n) {
+      return std::memcmp(&x, &y, n * sizeof(float)) == 0;
+    };
+    return eq(m_.mVertices[a], m_.mVertices[b], 3) &&
+           (!normals_ || eq(m_.mNormals[a], m_.mNormals[b], 3)) &&
            (!uvs_ || eq(m_.mTextureCoords[0][a], m_.mTextureCoords[0][b], 2));
   }
   uint32_t insert(unsigned v) {
@@ -147,7 +155,8 @@ bool within(const aiVector3D& v, int n, double limit) {
   return true;
 }
 
-void check_vertex(const std::string& path, size_t number, const aiMesh& m, unsigned v, bool normals, bool uvs) {
+void check_vertex(const std::string& path, size_t number, const aiMesh& m, unsigned v, bool normals,
+                  bool uvs) {
   const std::string place = "vertex " + std::to_string(number);
   auto words = [](const aiVector3D& p, int n) {
     std::string s = "[";
@@ -155,10 +164,12 @@ void check_vertex(const std::string& path, size_t number, const aiMesh& m, unsig
     return s + "]";
   };
   if (!within(m.mVertices[v], 3, limits::kMaxCoordinate)) {
-    throw InputError(path, place, "a position that is finite and within +-1e+09", words(m.mVertices[v], 3));
+    throw InputError(path, place, "a position that is finite and within +-1e+09",
+                     words(m.mVertices[v], 3));
   }
   if (normals && !within(m.mNormals[v], 3, limits::kMaxCoordinate)) {
-    throw InputError(path, place, "a normal that is finite and within +-1e+09", words(m.mNormals[v], 3));
+    throw InputError(path, place, "a normal that is finite and within +-1e+09",
+                     words(m.mNormals[v], 3));
   }
   if (uvs && !within(m.mTextureCoords[0][v], 2, limits::kMaxTextureCoordinate)) {
     throw InputError(path, place, "a texture coordinate that is finite and within +-1e+06",
@@ -171,7 +182,8 @@ Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
   Assimp::Importer importer;
   importer.SetIOHandler(new InputFileSystem(file));  // the importer owns it
   // Lines and points are dropped; a mesh is triangles only.
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_PreTransformVertices);
   if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
@@ -212,7 +224,8 @@ Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
       const aiFace& face = m.mFaces[f];
       if (face.mNumIndices != 3) continue;
-      mesh.triangles.push_back({base + joiner.joined(face.mIndices[0]), base + joiner.joined(face.mIndices[1]),
+      mesh.triangles.push_back({base + joiner.joined(face.mIndices[0]),
+                                base + joiner.joined(face.mIndices[1]),
                                 base + joiner.joined(face.mIndices[2])});
     }
   }
@@ -223,8 +236,10 @@ Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
     bool usable = true;
     for (auto& v : mesh.vertices) {
       const double len = glm::length(v.normal);
-      if (!(len > 0.0) || !std::isfinite(len)) usable = false;
-      else v.normal /= len;
+      if (!(len > 0.0) || !std::isfinite(len))
+        usable = false;
+      else
+        v.normal /= len;
     }
     mesh.has_normals = usable;
   }
@@ -247,8 +262,9 @@ Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_sec
   // machine), so the time allowed grows with the file: an importer is taken for hung only
   // when it is slower than 4 MiB a second. Ctrl-C stops it at any time.
   const int64_t allowed = timeout_seconds + file.size() / (int64_t{4} << 20);
-  return run_sandboxed(path, [&] { return import_opened_mesh(file, max_triangles); },
-                       static_cast<int>(std::min<int64_t>(allowed, INT32_MAX)));
+  return run_sandboxed(
+      path, [&] { return import_opened_mesh(file, max_triangles); },
+      static_cast<int>(std::min<int64_t>(allowed, INT32_MAX)));
 }
 
 }  // namespace raystep

@@ -40,7 +40,9 @@ void write_all(int fd, const void* data, size_t n) {
   }
 }
 template <class T>
-void write_value(int fd, const T& v) { write_all(fd, &v, sizeof v); }
+void write_value(int fd, const T& v) {
+  write_all(fd, &v, sizeof v);
+}
 void write_string(int fd, const std::string& s) {
   write_value(fd, uint64_t(s.size()));
   write_all(fd, s.data(), s.size());
@@ -95,8 +97,9 @@ std::string memory_words(int64_t budget) {
   } catch (const InputError& e) {
     send(fd, e);
   } catch (const std::bad_alloc&) {
-    send(fd, InputError(path, "", "a mesh the importer can load within " + memory_words(memory_bytes),
-                        "more memory than that"));
+    send(fd,
+         InputError(path, "", "a mesh the importer can load within " + memory_words(memory_bytes),
+                    "more memory than that"));
   } catch (const std::exception& e) {
     send(fd, InputError(path, "", "a mesh the importer can read", e.what()));
   }
@@ -120,7 +123,8 @@ struct PipeReader {
     while (n > 0) {
       if (interrupt_requested()) throw Stop::interrupted;
       const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-                            deadline - std::chrono::steady_clock::now()).count();
+                            deadline - std::chrono::steady_clock::now())
+                            .count();
       if (left <= 0) throw Stop::timed_out;
       pollfd pfd{fd, POLLIN, 0};
       const int ready = ::poll(&pfd, 1, static_cast<int>(std::min<int64_t>(left, 100)));
@@ -134,7 +138,9 @@ struct PipeReader {
     return true;
   }
   template <class T>
-  bool read(T& v) { return read(&v, sizeof v); }
+  bool read(T& v) {
+    return read(&v, sizeof v);
+  }
   bool read(std::string& s) {
     uint64_t n = 0;
     if (!read(n) || n > (1u << 16)) return false;  // no message field is that long
@@ -155,7 +161,8 @@ Answer receive(PipeReader& pipe, const std::string& path) {
   if (!pipe.read(kind)) return a;
   if (kind == 'E') {
     std::string place, expected, found;
-    if (pipe.read(place) && pipe.read(expected) && pipe.read(found)) a.error.emplace(path, place, expected, found);
+    if (pipe.read(place) && pipe.read(expected) && pipe.read(found))
+      a.error.emplace(path, place, expected, found);
     return a;
   }
   // Counts beyond the limits cannot come from a sound child: they are not allocated.
@@ -165,7 +172,8 @@ Answer receive(PipeReader& pipe, const std::string& path) {
   uint8_t normals = 0;
   if (kind != 'M' || !pipe.read(nv) || nv > 3 * max_triangles) return a;
   m.vertices.resize(nv);
-  if (!pipe.read(m.vertices.data(), nv * sizeof(Vertex)) || !pipe.read(nt) || nt > max_triangles) return a;
+  if (!pipe.read(m.vertices.data(), nv * sizeof(Vertex)) || !pipe.read(nt) || nt > max_triangles)
+    return a;
   m.triangles.resize(nt);
   if (!pipe.read(m.triangles.data(), nt * sizeof(m.triangles[0])) || !pipe.read(normals)) return a;
   m.has_normals = normals != 0;
@@ -182,8 +190,8 @@ int wait_for(pid_t pid) {
 
 }  // namespace
 
-Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import, int timeout_seconds,
-                   int64_t memory_bytes) {
+Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import,
+                   int timeout_seconds, int64_t memory_bytes) {
   int fds[2];
   if (::pipe(fds) != 0) return import();  // no pipe: import here, unprotected
   const pid_t pid = ::fork();
@@ -212,8 +220,9 @@ Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import,
       throw;
     } catch (Stop stop) {
       if (stop == Stop::interrupted) throw InputError(path, "", expected, "interrupted");
-      throw InputError(path, "", expected,
-                       "the importer did not finish within " + std::to_string(timeout_seconds) + " s");
+      throw InputError(
+          path, "", expected,
+          "the importer did not finish within " + std::to_string(timeout_seconds) + " s");
     }
   }
   ::close(fds[0]);

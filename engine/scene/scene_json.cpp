@@ -10,8 +10,8 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_text_check.hpp"
-#include "core/text_position.hpp"
 #include "core/temp_file.hpp"
+#include "core/text_position.hpp"
 #include "scene/json_reader.hpp"
 #include "scene/limits.hpp"
 
@@ -25,9 +25,12 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 constexpr std::pair<const char*, CameraMove::Kind> kCameraMoves[] = {
-    {"turn_right", CameraMove::Kind::turn_right}, {"turn_up", CameraMove::Kind::turn_up},
-    {"roll", CameraMove::Kind::roll},             {"move_right", CameraMove::Kind::move_right},
-    {"move_up", CameraMove::Kind::move_up},       {"move_forward", CameraMove::Kind::move_forward}};
+    {"turn_right", CameraMove::Kind::turn_right},
+    {"turn_up", CameraMove::Kind::turn_up},
+    {"roll", CameraMove::Kind::roll},
+    {"move_right", CameraMove::Kind::move_right},
+    {"move_up", CameraMove::Kind::move_up},
+    {"move_forward", CameraMove::Kind::move_forward}};
 
 // ---- reading -------------------------------------------------------------------------------
 
@@ -66,13 +69,17 @@ CameraDescription read_camera(const JsonReader& r) {
         }
       }
       if (!known) {
-        m.fail("one of \"turn_right\", \"turn_up\", \"roll\", \"move_right\", \"move_up\", \"move_forward\"",
-               "\"" + key + "\"");
+        m.fail(
+            "one of \"turn_right\", \"turn_up\", \"roll\", \"move_right\", \"move_up\", "
+            "\"move_forward\"",
+            "\"" + key + "\"");
       }
-      const bool turn = move.kind == CameraMove::Kind::turn_right || move.kind == CameraMove::Kind::turn_up ||
+      const bool turn = move.kind == CameraMove::Kind::turn_right ||
+                        move.kind == CameraMove::Kind::turn_up ||
                         move.kind == CameraMove::Kind::roll;
-      move.amount = turn ? m.at(key.c_str()).number_in(-1e6, 1e6)
-                         : m.at(key.c_str()).number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
+      move.amount =
+          turn ? m.at(key.c_str()).number_in(-1e6, 1e6)
+               : m.at(key.c_str()).number_in(-limits::kMaxCoordinate, limits::kMaxCoordinate);
       c.moves.push_back(move);
     }
   }
@@ -80,7 +87,8 @@ CameraDescription read_camera(const JsonReader& r) {
   if (glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-9) {
     const std::string expected = "an up vector not parallel to the viewing direction";
     if (r.has("up")) r.at("up").fail(expected);
-    r.fail(expected + " (the default up is [0, 1, 0]: give \"up\")", "a camera looking straight up or down");
+    r.fail(expected + " (the default up is [0, 1, 0]: give \"up\")",
+           "a camera looking straight up or down");
   }
   return c;
 }
@@ -90,13 +98,19 @@ LightDescription read_light(const JsonReader& r) {
   if (auto n = r.get("name")) d.name = n->string();
   const std::string type = r.at("type").string();
   Light& l = d.light;
-  if (type == "omni") l.type = LightType::omni;
-  else if (type == "spot") l.type = LightType::spot;
-  else if (type == "spot_falloff") l.type = LightType::spot_falloff;
-  else r.at("type").fail("\"omni\", \"spot\" or \"spot_falloff\"");
+  if (type == "omni")
+    l.type = LightType::omni;
+  else if (type == "spot")
+    l.type = LightType::spot;
+  else if (type == "spot_falloff")
+    l.type = LightType::spot_falloff;
+  else
+    r.at("type").fail("\"omni\", \"spot\" or \"spot_falloff\"");
   // An omni light has no direction or cone: such fields would be silently dropped, so warn.
-  if (l.type == LightType::omni) r.warn_unknown({"name", "type", "position", "intensity"});
-  else r.warn_unknown({"name", "type", "position", "direction", "cone_degrees", "intensity"});
+  if (l.type == LightType::omni)
+    r.warn_unknown({"name", "type", "position", "intensity"});
+  else
+    r.warn_unknown({"name", "type", "position", "direction", "cone_degrees", "intensity"});
   l.position = r.at("position").vec3();
   l.intensity = r.has("intensity") ? r.at("intensity").color() : Color(1.0);
   if (l.type != LightType::omni) {
@@ -134,8 +148,9 @@ MaterialDescription read_material(const JsonReader& r) {
 
 TransformStep read_step(const JsonReader& r) {
   if (!r.json().is_object() || r.json().size() != 1) {
-    r.fail("an object with one of \"scale\", \"rotate_x\", \"rotate_y\", \"rotate_z\", "
-           "\"translate\"");
+    r.fail(
+        "an object with one of \"scale\", \"rotate_x\", \"rotate_y\", \"rotate_z\", "
+        "\"translate\"");
   }
   TransformStep s;
   const std::string key = r.json().begin().key();
@@ -218,14 +233,14 @@ InlineMesh read_inline_mesh(const JsonReader& r) {
   const auto count = m.vertices.size();
   if (auto n = r.get("normals")) {
     auto e = n->elements(max);
-    if (e.size() != count) n->fail("one normal per vertex (" + std::to_string(count) + ")",
-                                   std::to_string(e.size()));
+    if (e.size() != count)
+      n->fail("one normal per vertex (" + std::to_string(count) + ")", std::to_string(e.size()));
     for (const auto& v : e) m.normals.push_back(v.nonzero_vec3());  // normalised when built
   }
   if (auto u = r.get("uvs")) {
     auto e = u->elements(max);
-    if (e.size() != count) u->fail("one uv per vertex (" + std::to_string(count) + ")",
-                                   std::to_string(e.size()));
+    if (e.size() != count)
+      u->fail("one uv per vertex (" + std::to_string(count) + ")", std::to_string(e.size()));
     for (const auto& v : e) {
       if (!v.json().is_array() || v.json().size() != 2) v.fail("an array of 2 numbers [u, v]");
       auto uv = v.elements(2);
@@ -275,7 +290,8 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   o.material = mat.non_empty_string();
   if (!materials.count(o.material)) mat.fail("the name of a material in /materials");
   auto check_name = [&](const JsonReader& at, const std::string& name) {
-    if (!materials.count(name)) at.fail("the name of a material in /materials", "\"" + excerpt(name) + "\"");
+    if (!materials.count(name))
+      at.fail("the name of a material in /materials", "\"" + excerpt(name) + "\"");
   };
   if (auto* shape = std::get_if<Shape>(&o.geometry)) {
     if (auto* p = std::get_if<PlaneShape>(shape); p && !p->checker_material.empty()) {
@@ -290,11 +306,11 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   if (auto t = r.get("transform")) {
     for (const auto& step : t->elements(1000)) o.transform.push_back(read_step(step));
   }
-  if (auto n = r.get("refraction_index")) o.refraction_index = n->positive(limits::kMaxRefractionIndex);
+  if (auto n = r.get("refraction_index"))
+    o.refraction_index = n->positive(limits::kMaxRefractionIndex);
   o.attenuation = r.number_or("attenuation", 0.0, 0.0, 1e6);
   return o;
 }
-
 
 }  // namespace
 
@@ -311,7 +327,8 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
     // this is the fallback, should the parser ever disagree with it about a number.
     const std::string what = e.what();
     const auto q1 = what.find('\''), q2 = what.rfind('\'');
-    const std::string literal = q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
+    const std::string literal =
+        q1 != std::string::npos && q2 > q1 ? what.substr(q1 + 1, q2 - q1 - 1) : "";
     const size_t at = literal.empty() ? std::string::npos : text.find(literal);
     throw InputError(file, at == std::string::npos ? "a number" : line_and_column(text, at),
                      "a number that fits in a double (magnitude below 1.8e308)",
@@ -322,13 +339,13 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
     std::string what = e.what();
     const auto colon = what.find("syntax error");
     const std::string detail = colon == std::string::npos ? what : what.substr(colon);
-    throw InputError(file, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1),
-                     "valid JSON", detail);
+    throw InputError(file, line_and_column(text, e.byte == 0 ? 0 : e.byte - 1), "valid JSON",
+                     detail);
   }
   const JsonReader root(doc, "", file, warnings);
   if (!doc.is_object()) root.fail("a JSON object (a scene)");
-  root.warn_unknown({"format", "version", "camera", "background", "ambient", "lights",
-                     "materials", "objects", "scene_move"});
+  root.warn_unknown({"format", "version", "camera", "background", "ambient", "lights", "materials",
+                     "objects", "scene_move"});
   if (auto f = root.get("format"); f && f->string() != "raystep-scene") {
     f->fail("\"raystep-scene\"");
   }
@@ -356,7 +373,8 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
   for (const auto& o : objects) s.objects.push_back(read_object(o, names));
   if (auto move = root.get("scene_move")) {
     move->warn_unknown({"transform", "move_lights"});
-    for (const auto& step : move->at("transform").elements(1000)) s.scene_move.transform.push_back(read_step(step));
+    for (const auto& step : move->at("transform").elements(1000))
+      s.scene_move.transform.push_back(read_step(step));
     s.scene_move.move_lights = move->boolean_or("move_lights", false);
   }
   return s;
@@ -370,8 +388,9 @@ SceneDescription load_scene_description(const std::string& path,
   try {
     return parse_scene_description(file.read_all(), path, warnings);
   } catch (const std::bad_alloc&) {
-    throw InputError(path, "", "a scene that fits in memory (files up to " +
-                                   byte_count_words(limits::kMaxSceneFileBytes) + ")",
+    throw InputError(path, "",
+                     "a scene that fits in memory (files up to " +
+                         byte_count_words(limits::kMaxSceneFileBytes) + ")",
                      "out of memory while reading a file of " + byte_count_words(file.size()));
   }
 }
@@ -388,16 +407,20 @@ ordered write_shape(const Shape& shape) {
       [&](const auto& s) {
         using T = std::decay_t<decltype(s)>;
         if constexpr (std::is_same_v<T, SphereShape>) {
-          j = {{"type", "sphere"}, {"center", vec(s.center)}, {"radius", s.radius},
+          j = {{"type", "sphere"},
+               {"center", vec(s.center)},
+               {"radius", s.radius},
                {"subdivisions", s.subdivisions}};
         } else if constexpr (std::is_same_v<T, BoxShape>) {
           j = {{"type", "box"}, {"min", vec(s.min)}, {"max", vec(s.max)}};
         } else if constexpr (std::is_same_v<T, PlaneShape>) {
-          j = {{"type", "plane"}, {"center", vec(s.center)}, {"size", s.size},
+          j = {{"type", "plane"},
+               {"center", vec(s.center)},
+               {"size", s.size},
                {"divisions", s.divisions}};
           if (!s.checker_material.empty()) j["checker_material"] = s.checker_material;
         } else {
-          j = {{"type", "cylinder"}, {"base", vec(s.base)}, {"radius", s.radius},
+          j = {{"type", "cylinder"}, {"base", vec(s.base)},    {"radius", s.radius},
                {"height", s.height}, {"segments", s.segments}, {"caps", s.caps}};
         }
       },
@@ -429,11 +452,16 @@ ordered write_inline(const InlineMesh& m) {
 
 const char* step_name(TransformStep::Kind k) {
   switch (k) {
-    case TransformStep::Kind::scale: return "scale";
-    case TransformStep::Kind::rotate_x: return "rotate_x";
-    case TransformStep::Kind::rotate_y: return "rotate_y";
-    case TransformStep::Kind::rotate_z: return "rotate_z";
-    case TransformStep::Kind::translate: return "translate";
+    case TransformStep::Kind::scale:
+      return "scale";
+    case TransformStep::Kind::rotate_x:
+      return "rotate_x";
+    case TransformStep::Kind::rotate_y:
+      return "rotate_y";
+    case TransformStep::Kind::rotate_z:
+      return "rotate_z";
+    case TransformStep::Kind::translate:
+      return "translate";
   }
   return "";
 }
@@ -455,9 +483,12 @@ ordered write_transform(const Transform& steps) {
 
 const char* light_type_name(LightType t) {
   switch (t) {
-    case LightType::omni: return "omni";
-    case LightType::spot: return "spot";
-    case LightType::spot_falloff: return "spot_falloff";
+    case LightType::omni:
+      return "omni";
+    case LightType::spot:
+      return "spot";
+    case LightType::spot_falloff:
+      return "spot_falloff";
   }
   return "";
 }
@@ -509,8 +540,10 @@ std::string scene_description_to_json(const SceneDescription& s) {
   ordered materials = ordered::array();
   for (const auto& d : s.materials) {
     const Material& m = d.material;
-    ordered j = {{"name", m.name}, {"color", vec(m.color)}, {"ka", m.ka}, {"kd", m.kd},
-                 {"ks", m.ks}, {"kr", m.kr}, {"kt", m.kt}, {"phong", m.phong},
+    ordered j = {{"name", m.name},    {"color", vec(m.color)},
+                 {"ka", m.ka},        {"kd", m.kd},
+                 {"ks", m.ks},        {"kr", m.kr},
+                 {"kt", m.kt},        {"phong", m.phong},
                  {"smooth", m.smooth}};
     if (!d.texture.empty()) j["texture"] = d.texture;
     materials.push_back(j);
@@ -544,7 +577,8 @@ std::string scene_description_to_json(const SceneDescription& s) {
 namespace {
 // A relative mesh or texture path names a file beside the scene file. Saved elsewhere, it must
 // be rewritten relative to the new file's folder, or the saved scene would lose its meshes.
-std::string rebase(const std::string& path, const std::string& from_file, const std::string& to_file) {
+std::string rebase(const std::string& path, const std::string& from_file,
+                   const std::string& to_file) {
   namespace fs = std::filesystem;
   if (path.empty() || fs::path(path).is_absolute() || from_file.empty()) return path;
   const fs::path from_dir = fs::absolute(fs::path(from_file)).parent_path();
@@ -560,18 +594,24 @@ bool is_valid_utf8(const std::string& text) {
     const unsigned char lead = byte(i);
     size_t length = 0;
     uint32_t code = 0;
-    if (lead < 0x80) length = 1, code = lead;
-    else if ((lead & 0xE0) == 0xC0) length = 2, code = lead & 0x1F;
-    else if ((lead & 0xF0) == 0xE0) length = 3, code = lead & 0x0F;
-    else if ((lead & 0xF8) == 0xF0) length = 4, code = lead & 0x07;
-    else return false;
+    if (lead < 0x80)
+      length = 1, code = lead;
+    else if ((lead & 0xE0) == 0xC0)
+      length = 2, code = lead & 0x1F;
+    else if ((lead & 0xF0) == 0xE0)
+      length = 3, code = lead & 0x0F;
+    else if ((lead & 0xF8) == 0xF0)
+      length = 4, code = lead & 0x07;
+    else
+      return false;
     if (i + length > text.size()) return false;
     for (size_t k = 1; k < length; ++k) {
       if ((byte(i + k) & 0xC0) != 0x80) return false;
       code = (code << 6) | (byte(i + k) & 0x3F);
     }
     const uint32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
-    if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+      return false;
     i += length;
   }
   return true;
@@ -581,7 +621,8 @@ bool is_valid_utf8(const std::string& text) {
 void save_scene_description(const std::string& path, const SceneDescription& original) {
   SceneDescription scene = original;
   for (auto& o : scene.objects) {
-    if (auto* f = std::get_if<MeshFile>(&o.geometry)) f->path = rebase(f->path, original.file, path);
+    if (auto* f = std::get_if<MeshFile>(&o.geometry))
+      f->path = rebase(f->path, original.file, path);
   }
   for (auto& m : scene.materials) m.texture = rebase(m.texture, original.file, path);
   // Rebased, a path may pass through a folder whose name is not UTF-8 (Latin-1, say): JSON cannot

@@ -1,10 +1,9 @@
 #include "scene/transform.hpp"
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.hpp"
 #include "scene/limits.hpp"
@@ -17,11 +16,21 @@ glm::dmat4 transform_matrix(const Transform& steps) {
     const double a = glm::radians(s.degrees);
     glm::dmat4 step(1.0);
     switch (s.kind) {
-      case TransformStep::Kind::scale: step = glm::scale(step, s.value); break;
-      case TransformStep::Kind::rotate_x: step = glm::rotate(step, a, Vec3(1, 0, 0)); break;
-      case TransformStep::Kind::rotate_y: step = glm::rotate(step, a, Vec3(0, 1, 0)); break;
-      case TransformStep::Kind::rotate_z: step = glm::rotate(step, a, Vec3(0, 0, 1)); break;
-      case TransformStep::Kind::translate: step = glm::translate(step, s.value); break;
+      case TransformStep::Kind::scale:
+        step = glm::scale(step, s.value);
+        break;
+      case TransformStep::Kind::rotate_x:
+        step = glm::rotate(step, a, Vec3(1, 0, 0));
+        break;
+      case TransformStep::Kind::rotate_y:
+        step = glm::rotate(step, a, Vec3(0, 1, 0));
+        break;
+      case TransformStep::Kind::rotate_z:
+        step = glm::rotate(step, a, Vec3(0, 0, 1));
+        break;
+      case TransformStep::Kind::translate:
+        step = glm::translate(step, s.value);
+        break;
     }
     m = step * m;  // later steps act on the result of earlier ones
   }

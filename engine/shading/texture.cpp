@@ -30,8 +30,8 @@ TextureSampler::TextureSampler(const Scene& scene, TextureFilter filter)
     for (const auto& t : scene.textures) {
       system_->names.emplace_back(t.path);
       int readable = 0;
-      system_->ts->get_texture_info(system_->names.back(), 0, OIIO::ustring("exists"), OIIO::TypeInt,
-                                    &readable);
+      system_->ts->get_texture_info(system_->names.back(), 0, OIIO::ustring("exists"),
+                                    OIIO::TypeInt, &readable);
       if (!readable) {
         const std::string error = system_->ts->geterror();
         throw InputError(t.path, "",
@@ -62,9 +62,7 @@ namespace {
 // non-finite one here means a bug upstream, or a plug-in's interpolation gone wrong. One
 // comparison a lookup keeps it from becoming a texel index out of the image (a crash with
 // nearest) or a NaN pixel (mipmap): such a point gets the texture's corner, (0, 0).
-Vec2 finite_or_origin(const Vec2& uv) {
-  return std::isfinite(uv.x + uv.y) ? uv : Vec2(0.0);
-}
+Vec2 finite_or_origin(const Vec2& uv) { return std::isfinite(uv.x + uv.y) ? uv : Vec2(0.0); }
 }  // namespace
 
 std::pair<int, int> TextureSampler::nearest_texel(int texture, const Vec2& uv) const {

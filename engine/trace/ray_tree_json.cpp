@@ -1,9 +1,8 @@
 #include "trace/ray_tree_json.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "accel/sphere_tree.hpp"
 #include "core/error.hpp"
@@ -21,9 +20,12 @@ json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr
 
 const char* light_type(LightType t) {
   switch (t) {
-    case LightType::omni: return "omni";
-    case LightType::spot: return "spot";
-    case LightType::spot_falloff: return "spot_falloff";
+    case LightType::omni:
+      return "omni";
+    case LightType::spot:
+      return "spot";
+    case LightType::spot_falloff:
+      return "spot_falloff";
   }
   return "";
 }
@@ -86,7 +88,9 @@ json node_json(const Scene& scene, const RayNode& n) {
   if (n.surface) j["surface"] = surface_json(scene, *n.surface);
   if (n.secondary) {
     const auto& s = *n.secondary;
-    j["secondary"] = {{"part", s.part}, {"kr", s.kr}, {"kt", s.kt},
+    j["secondary"] = {{"part", s.part},
+                      {"kr", s.kr},
+                      {"kt", s.kt},
                       {"fresnel", s.fresnel ? json(*s.fresnel) : json(nullptr)},
                       {"total_internal_reflection", s.total_internal_reflection},
                       {"metal", s.metal}};
@@ -129,33 +133,51 @@ json header_json(const Scene& scene, const Accelerator& accel, const TraceHeader
   j["options"] = options_json(h);
   j["image"] = {{"width", scene.camera.width}, {"height", scene.camera.height}};
   const Camera& c = scene.camera;
-  j["camera"] = {{"position", vec(c.position)}, {"forward", vec(c.forward)}, {"up", vec(c.up)},
-                 {"right", vec(c.right())}, {"screen_distance", c.screen_distance},
+  j["camera"] = {{"position", vec(c.position)},
+                 {"forward", vec(c.forward)},
+                 {"up", vec(c.up)},
+                 {"right", vec(c.right())},
+                 {"screen_distance", c.screen_distance},
                  {"screen_width", c.screen_width}};
   j["background"] = vec(scene.background);
   j["ambient"] = vec(scene.ambient);
   json lights = json::array();
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
-    lights.push_back({{"index", i}, {"type", light_type(l.type)}, {"position", vec(l.position)},
-                      {"direction", vec(l.direction)}, {"cone", l.cone}, {"intensity", vec(l.intensity)}});
+    lights.push_back({{"index", i},
+                      {"type", light_type(l.type)},
+                      {"position", vec(l.position)},
+                      {"direction", vec(l.direction)},
+                      {"cone", l.cone},
+                      {"intensity", vec(l.intensity)}});
   }
   j["lights"] = lights;
   json objects = json::array();
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
-    objects.push_back({{"index", i}, {"name", o.name}, {"refraction_index", o.refraction_index},
-                       {"attenuation", o.attenuation}, {"first_triangle", o.first_triangle},
+    objects.push_back({{"index", i},
+                       {"name", o.name},
+                       {"refraction_index", o.refraction_index},
+                       {"attenuation", o.attenuation},
+                       {"first_triangle", o.first_triangle},
                        {"triangle_count", o.triangle_count}});
   }
   j["objects"] = objects;
   json materials = json::array();
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& m = scene.materials[i];
-    materials.push_back({{"index", i}, {"name", m.name}, {"color", vec(m.color)}, {"ka", m.ka},
-                         {"kd", m.kd}, {"ks", m.ks}, {"kr", m.kr}, {"kt", m.kt}, {"phong", m.phong},
-                         {"smooth", m.smooth},
-                         {"texture", m.texture >= 0 ? json(scene.textures[m.texture].path) : json(nullptr)}});
+    materials.push_back(
+        {{"index", i},
+         {"name", m.name},
+         {"color", vec(m.color)},
+         {"ka", m.ka},
+         {"kd", m.kd},
+         {"ks", m.ks},
+         {"kr", m.kr},
+         {"kt", m.kt},
+         {"phong", m.phong},
+         {"smooth", m.smooth},
+         {"texture", m.texture >= 0 ? json(scene.textures[m.texture].path) : json(nullptr)}});
   }
   j["materials"] = materials;
   j["triangle_count"] = scene.triangles.size();
@@ -165,9 +187,14 @@ json header_json(const Scene& scene, const Accelerator& accel, const TraceHeader
     for (size_t i = 0; i < nodes.size(); ++i) {
       const auto& n = nodes[i];
       json own = json::array();
-      for (uint32_t k = n.first; k < n.first + n.count; ++k) own.push_back(tree->triangle_order()[k]);
-      spheres.push_back({{"id", i}, {"center", vec(n.center)}, {"radius", n.radius}, {"level", n.level},
-                         {"first_child", n.first_child}, {"child_count", n.child_count},
+      for (uint32_t k = n.first; k < n.first + n.count; ++k)
+        own.push_back(tree->triangle_order()[k]);
+      spheres.push_back({{"id", i},
+                         {"center", vec(n.center)},
+                         {"radius", n.radius},
+                         {"level", n.level},
+                         {"first_child", n.first_child},
+                         {"child_count", n.child_count},
                          {"triangles", own}});
     }
   }
@@ -185,7 +212,8 @@ RayTreeWriter::RayTreeWriter(const std::string& path, const Scene& scene, const 
   // The header is dumped whole, without its closing brace, and the pixels follow one by one.
   // A path may hold bytes that are not UTF-8, which JSON cannot; they become U+FFFD (the
   // header only records the paths; the inspector takes --scene when it cannot find the scene).
-  std::string head = header_json(scene, accel, header).dump(1, ' ', false, json::error_handler_t::replace);
+  std::string head =
+      header_json(scene, accel, header).dump(1, ' ', false, json::error_handler_t::replace);
   head.pop_back();  // "}"
   while (!head.empty() && (head.back() == '\n' || head.back() == ' ')) head.pop_back();
   out_ << head << ",\n \"pixels\": [";
@@ -197,17 +225,20 @@ RayTreeWriter::~RayTreeWriter() = default;
 // mirrors has millions of rays, and nlohmann's destructor allocates (it flattens nested values
 // onto a heap stack), so destroying one huge value after running out of memory threw from a
 // noexcept destructor, which is std::terminate. Small values also keep the memory down.
-void RayTreeWriter::write_pixel(int x, int y, const Color& value, const std::vector<RayTree>& samples) {
+void RayTreeWriter::write_pixel(int x, int y, const Color& value,
+                                const std::vector<RayTree>& samples) {
   auto text = [](const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); };
   // The value exactly as the image stores it (float), so it can be compared bit for bit.
-  const json stored = {static_cast<float>(value.r), static_cast<float>(value.g), static_cast<float>(value.b)};
+  const json stored = {static_cast<float>(value.r), static_cast<float>(value.g),
+                       static_cast<float>(value.b)};
   out_ << (first_pixel_ ? "\n  " : ",\n  ") << "{\"pixel\":" << text(json::array({x, y}))
        << ",\"value\":" << text(stored) << ",\"samples\":[";
   for (size_t i = 0; i < samples.size(); ++i) {
     const RayTree& tree = samples[i];
-    out_ << (i ? "," : "") << "{\"point\":" << text(vec(tree.point)) << ",\"color\":"
-         << text(vec(tree.root().result.color)) << ",\"rays\":[";
-    for (size_t k = 0; k < tree.rays.size(); ++k) out_ << (k ? "," : "") << text(node_json(scene_, tree.rays[k]));
+    out_ << (i ? "," : "") << "{\"point\":" << text(vec(tree.point))
+         << ",\"color\":" << text(vec(tree.root().result.color)) << ",\"rays\":[";
+    for (size_t k = 0; k < tree.rays.size(); ++k)
+      out_ << (k ? "," : "") << text(node_json(scene_, tree.rays[k]));
     out_ << "]}";
     rays_ += tree.rays.size();
   }
