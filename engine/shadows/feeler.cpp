@@ -10,7 +10,8 @@ namespace raystep {
 double surface_transmission(const Scene& scene, TransparencyModel model, uint32_t triangle,
                             const Vec3& direction) {
   const Triangle& tri = scene.triangles[triangle];
-  return plugged::surface_transmission(model, scene.materials[tri.material], scene.objects[tri.object].refraction_index,
+  return plugged::surface_transmission(model, scene.materials[tri.material],
+                                       scene.objects[tri.object].refraction_index,
                                        glm::normalize(scene.face_normal(triangle)), direction);
 }
 
@@ -29,7 +30,8 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
         if (confirm) {
           const auto confirmed = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
                                        scene.vertex(h.triangle, 2));
-          if (!confirmed || confirmed->t >= query.t_max) return true;  // a float near-miss: not a blocker
+          if (!confirmed || confirmed->t >= query.t_max)
+            return true;  // a float near-miss: not a blocker
           t = confirmed->t;
         }
         const double k = surface_transmission(scene, model, h.triangle, query.ray.direction);
@@ -41,9 +43,10 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
   // Along the ray, in a fixed order, so that every accelerator multiplies the same numbers in
   // the same order and the result is the same to the last bit; and so that the blockers are
   // listed nearest first, stopped by an opaque surface or not (docs/ray-tree-format.md).
-  std::sort(crossings.begin(), crossings.end(), [](const FeelerCrossing& a, const FeelerCrossing& b) {
-    return a.t < b.t || (a.t == b.t && a.triangle < b.triangle);
-  });
+  std::sort(crossings.begin(), crossings.end(),
+            [](const FeelerCrossing& a, const FeelerCrossing& b) {
+              return a.t < b.t || (a.t == b.t && a.triangle < b.triangle);
+            });
   if (opaque) {
     // Which crossings were found before the search stopped depends on the accelerator's order;
     // none lets light through, whatever they are.
