@@ -22,24 +22,11 @@ struct Container {
   std::unordered_set<std::string> keys;
 };
 
-std::string pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : excerpt(key)) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
 // The JSON pointer of the value being read: one token per open container.
 std::string pointer_of(const std::vector<Container>& open) {
   std::string p;
   for (const Container& c : open) {
-    p += "/" + (c.is_object ? pointer_token(c.key) : std::to_string(c.index));
+    p += "/" + (c.is_object ? json_pointer_token(excerpt(c.key)) : std::to_string(c.index));
   }
   return p.empty() ? "/" : p;
 }
@@ -178,6 +165,19 @@ size_t check_number(const std::string& text, size_t i, const std::string& file,
 }
 
 }  // namespace
+
+std::string json_pointer_token(const std::string& key) {
+  std::string out;
+  for (char c : key) {
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
+  }
+  return out;
+}
 
 void check_json_text(const std::string& text, const std::string& file, int max_depth) {
   check_encoding(text, file);

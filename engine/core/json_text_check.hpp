@@ -19,6 +19,9 @@ namespace raystep {
 // problem.
 void check_json_text(const std::string& text, const std::string& file, int max_depth);
 
+// Escapes a member name for a JSON pointer (RFC 6901: ~ -> ~0, / -> ~1).
+std::string json_pointer_token(const std::string& key);
+
 // The nesting depths the readers allow, far above what the writers make: a scene nests 6 deep
 // (/objects/0/mesh/uvs/0 and its numbers), a ray tree 10 (it lists its rays flat, each with its
 // parent's index, however deep the recursion went).

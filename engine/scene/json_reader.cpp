@@ -15,19 +15,6 @@ std::string format_number(double x) {
 }
 }  // namespace
 
-std::string json_pointer_token(const std::string& key) {
-  std::string out;
-  for (char c : key) {
-    if (c == '~')
-      out += "~0";
-    else if (c == '/')
-      out += "~1";
-    else
-      out += c;
-  }
-  return out;
-}
-
 namespace {
 // A value written out as JSON, but never more than about `budget` characters and 4 levels deep:
 // the value may be as large or as deep as the file, and a message must stay one short line.

@@ -2,13 +2,14 @@
 // A read-only view of one value of a JSON document that knows where it is (its JSON pointer)
 // and turns every wrong value into an InputError saying where, what was expected and what was
 // found. Only the scene loader includes this header (and so nlohmann/json).
-#include <nlohmann/json.hpp>
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/color.hpp"
+#include "core/json_text_check.hpp"  // json_pointer_token
 
 namespace raystep {
 
@@ -32,16 +33,16 @@ class JsonReader {
   // Warns about members other than `known` (a misspelt field would otherwise be ignored).
   void warn_unknown(std::initializer_list<const char*> known) const;
 
-  double number() const;  // any finite number
+  double number() const;                         // any finite number
   double number_in(double lo, double hi) const;  // closed range
   double positive(double hi) const;              // in (0, hi]
   int integer_in(int lo, int hi) const;
   bool boolean() const;
   std::string string() const;
   std::string non_empty_string() const;
-  Vec3 vec3() const;                       // [x, y, z], each finite and within limits
-  Vec3 nonzero_vec3() const;               // the same, not (0, 0, 0)
-  Color color() const;                     // [r, g, b], each in [0, 1]
+  Vec3 vec3() const;          // [x, y, z], each finite and within limits
+  Vec3 nonzero_vec3() const;  // the same, not (0, 0, 0)
+  Color color() const;        // [r, g, b], each in [0, 1]
 
   // The same with a default when the member is absent.
   double number_or(const char* key, double fallback, double lo, double hi) const;
@@ -57,8 +58,5 @@ class JsonReader {
 
 // How a value is described in an error message: its type and a short form of it.
 std::string describe_json(const nlohmann::json& value);
-
-// Escapes a member name for a JSON pointer (RFC 6901: ~ -> ~0, / -> ~1).
-std::string json_pointer_token(const std::string& key);
 
 }  // namespace raystep
