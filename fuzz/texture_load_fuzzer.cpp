@@ -5,6 +5,7 @@
 // OpenImageIO's texture system and builds its MIP levels.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <utility>
 
 #include "core/error.hpp"
@@ -39,7 +40,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;  // the expected answer to a broken file
   }
   for (auto filter : {raystep::TextureFilter::nearest, raystep::TextureFilter::mipmap}) {
-    const raystep::TextureSampler sampler(scene, filter);
+    // The mipmap sampler refuses, as a renderer does before its first ray, a file whose
+    // extension names a reader that cannot read it (the texture system picks the reader by
+    // the name); that refusal is an InputError too, and the nearest filter still runs.
+    std::optional<raystep::TextureSampler> made;
+    try {
+      made.emplace(scene, filter);
+    } catch (const raystep::InputError&) {
+      continue;
+    }
+    const raystep::TextureSampler& sampler = *made;
     for (const auto& uv : kCoordinates) {
       (void)sampler.sample(0, uv, 0.01);
       (void)sampler.nearest_texel(0, uv);

@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS (default 60),
-# one after the other. Seeds: the project's scenes, lessons and broken inputs, fuzz/seeds/, and
-# inputs made here (images by oiiotool, triangles by fuzz/make_bvh_seeds.py, deep nesting).
+# one after the other; further arguments name the targets to run (default: all five). Seeds: the
+# project's scenes, lessons and broken inputs, fuzz/seeds/, and inputs made here (images by
+# oiiotool, triangles by fuzz/make_bvh_seeds.py, deep nesting).
+#
+# FUZZ_SEED=N fixes libFuzzer's random seed, so that two runs mutate the same inputs in the same
+# order: CI (.ci/run) uses it, so that its verdict on a commit does not depend on luck, and a
+# slower machine explores a prefix of what a faster one does. Without it every run explores anew.
 #
 # A finding is a file libFuzzer writes into fuzz/findings/ as TARGET-crash-*, -leak-*,
 # -timeout-* or -oom-*. The script fails when any target wrote one during this run, or exited
@@ -12,6 +17,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(scene-loader mesh-import ray-tree-reader texture-load bvh-build)
 ./scripts/install-deps.sh
 [ -f build-fuzz/build.ninja ] || cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
@@ -77,7 +85,7 @@ declare -A extra=([scene-loader]="-max_len=200000" [ray-tree-reader]="-max_len=2
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:new_delete_type_mismatch=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=()
-for target in scene-loader mesh-import ray-tree-reader texture-load bvh-build; do
+for target in "${targets[@]}"; do
   echo "fuzz: $target for ${seconds}s"
   log=fuzz/findings/$target.log
   started="$work/$target.started"
@@ -85,7 +93,7 @@ for target in scene-loader mesh-import ray-tree-reader texture-load bvh-build; d
   code=0
   # shellcheck disable=SC2086  # ${extra[...]} is a list of options
   ./build-fuzz/bin/fuzz-$target "$work/$target" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 \
-    ${extra[$target]:-} -artifact_prefix="fuzz/findings/$target-" -print_final_stats=1 2>"$log" || code=$?
+    ${extra[$target]:-} ${FUZZ_SEED:+-seed=$FUZZ_SEED} -artifact_prefix="fuzz/findings/$target-" -print_final_stats=1 2>"$log" || code=$?
   grep -E "stat::number_of_executed_units|DONE|ERROR|SUMMARY" "$log" || true
   mapfile -t found < <(find fuzz/findings -maxdepth 1 -type f -newer "$started" \
     \( -name "$target-crash-*" -o -name "$target-leak-*" -o -name "$target-timeout-*" -o -name "$target-oom-*" \) | sort)
