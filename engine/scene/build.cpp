@@ -179,6 +179,7 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     object.name = od.name.empty() ? "object " + std::to_string(i) : od.name;
     object.refraction_index = od.refraction_index;
     object.attenuation = od.attenuation;
+    object.dispersion = make_dispersion(od);
     object.first_triangle = static_cast<uint32_t>(scene.triangles.size());
     const auto base = static_cast<uint32_t>(scene.vertices.size());
     scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "optics/dispersion.hpp"
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
 #include "scene/material.hpp"
@@ -59,6 +60,14 @@ struct MeshFile {
   std::string path;  // as written; relative to the scene file's folder
 };
 
+// An object's optional "dispersion" as written: an Abbe number V_d, or Cauchy's B in um^2.
+// Either is anchored at the object's refraction_index, taken as n_d (optics/dispersion.hpp).
+struct DispersionDescription {
+  enum class Kind { abbe, cauchy_b };
+  Kind kind = Kind::abbe;
+  double value = 0.0;
+};
+
 struct ObjectDescription {
   std::string name;
   std::variant<MeshFile, Shape, InlineMesh> geometry;
@@ -67,6 +76,7 @@ struct ObjectDescription {
   Transform transform;
   double refraction_index = 1.0;
   double attenuation = 0.0;
+  std::optional<DispersionDescription> dispersion;  // none: the same index at every wavelength
 };
 
 // A camera as written: it looks at a point or along a direction.
@@ -118,5 +128,9 @@ struct SceneDescription {
 
 // The camera a description implies, its moves applied.
 Camera make_camera(const CameraDescription& d);
+
+// The index n(lambda) an object's description implies: its dispersion anchored at its
+// refraction_index, or that index at every wavelength (B = 0) when it has none.
+Dispersion make_dispersion(const ObjectDescription& d);
 
 }  // namespace raystep

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "optics/dispersion.hpp"
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
 #include "scene/material.hpp"
@@ -14,13 +15,24 @@
 namespace raystep {
 
 // One object: a contiguous range of triangles with the optical properties of its interior
-// (SPEC 1: the refraction index NPr and the attenuation coefficient nnn are per object).
+// (SPEC 1: the refraction index NPr and the attenuation coefficient nnn are per object), and
+// its optional dispersion (optics/dispersion.hpp), anchored at refraction_index.
 struct Object {
   std::string name;
   double refraction_index = 1.0;
   double attenuation = 0.0;  // delta in exp(-delta * d), per world unit
+  // n(lambda) of the interior. build_scene sets it for every object: A = refraction_index and
+  // B = 0 when the scene gives no "dispersion", so dispersion.index_at(nm) is then the plain
+  // index at every wavelength.
+  Dispersion dispersion;
   uint32_t first_triangle = 0;
   uint32_t triangle_count = 0;
+
+  // The index at one wavelength; refraction_index itself for an object without dispersion,
+  // even one made in code whose `dispersion` was left at its default.
+  double index_at(double wavelength_nm) const {
+    return dispersion.dispersive() ? dispersion.index_at(wavelength_nm) : refraction_index;
+  }
 };
 
 struct Texture {

@@ -1,6 +1,7 @@
 #include "scene/scene_json.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "core/json_text_check.hpp"
 #include "core/temp_file.hpp"
 #include "core/text_position.hpp"
+#include "optics/transparency.hpp"  // kMetalIndex
 #include "scene/json_reader.hpp"
 #include "scene/limits.hpp"
 
@@ -268,9 +270,46 @@ InlineMesh read_inline_mesh(const JsonReader& r) {
   return m;
 }
 
+// An object's "dispersion": exactly one of an Abbe number and Cauchy's B (um^2), anchored at the
+// object's refraction_index as n_d. Refused on a metal (its index is not a glass's), and where
+// the law would take the index out of (0, kMaxRefractionIndex] somewhere in 400-700 nm.
+DispersionDescription read_dispersion(const JsonReader& r, const ObjectDescription& o) {
+  if (!r.json().is_object()) r.fail("an object with \"abbe\" or \"cauchy_b\"");
+  r.warn_unknown({"abbe", "cauchy_b"});
+  if (r.has("abbe") == r.has("cauchy_b")) r.fail("exactly one of \"abbe\" and \"cauchy_b\"");
+  DispersionDescription d;
+  if (auto v = r.get("abbe")) {
+    d.kind = DispersionDescription::Kind::abbe;
+    d.value = v->positive(1e6);
+  } else {
+    d.kind = DispersionDescription::Kind::cauchy_b;
+    d.value = r.at("cauchy_b").number_in(0.0, 1e6);
+  }
+  auto number = [](double x) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.6g", x);
+    return std::string(buffer);
+  };
+  if (o.refraction_index > kMetalIndex) {
+    r.fail("no dispersion on a metal (refraction_index above 10000)",
+           "refraction_index " + number(o.refraction_index));
+  }
+  ObjectDescription anchored = o;
+  anchored.dispersion = d;
+  const Dispersion law = make_dispersion(anchored);
+  for (const double nm : {kVisibleMinNm, kVisibleMaxNm}) {
+    const double n = law.index_at(nm);
+    if (!(n > 0.0 && n <= limits::kMaxRefractionIndex)) {
+      r.fail("a dispersion that keeps the index in (0, 1e6] from 400 to 700 nm",
+             "index " + number(n) + " at " + number(nm) + " nm");
+    }
+  }
+  return d;
+}
+
 ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& materials) {
   r.warn_unknown({"name", "mesh", "shape", "material", "smooth", "transform", "refraction_index",
-                  "attenuation"});
+                  "attenuation", "dispersion"});
   ObjectDescription o;
   if (auto n = r.get("name")) o.name = n->string();
   if (r.has("mesh") == r.has("shape")) r.fail("exactly one of \"mesh\" and \"shape\"");
@@ -309,6 +348,7 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   if (auto n = r.get("refraction_index"))
     o.refraction_index = n->positive(limits::kMaxRefractionIndex);
   o.attenuation = r.number_or("attenuation", 0.0, 0.0, 1e6);
+  if (auto disp = r.get("dispersion")) o.dispersion = read_dispersion(*disp, o);
   return o;
 }
 
@@ -562,6 +602,10 @@ std::string scene_description_to_json(const SceneDescription& s) {
     if (!o.transform.empty()) j["transform"] = write_transform(o.transform);
     j["refraction_index"] = o.refraction_index;
     j["attenuation"] = o.attenuation;
+    if (o.dispersion) {
+      const bool abbe = o.dispersion->kind == DispersionDescription::Kind::abbe;
+      j["dispersion"] = {{abbe ? "abbe" : "cauchy_b", o.dispersion->value}};
+    }
     objects.push_back(j);
   }
   root["objects"] = objects;

@@ -175,6 +175,44 @@ TEST(MalformedScene, RefractionIndexNotPositive) {
                {"/objects/0/refraction_index", "(0, ", "number -1.3"});
 }
 
+// The first object, of refraction_index 1.5, given `dispersion` as its "dispersion" member.
+std::string with_dispersion(const std::string& dispersion) {
+  return replace("\"refraction_index\": 1.5",
+                 "\"refraction_index\": 1.5, \"dispersion\": " + dispersion);
+}
+
+TEST(MalformedScene, DispersionWithANegativeAbbeNumber) {
+  expect_error(with_dispersion("{ \"abbe\": -20 }"),
+               {"/objects/0/dispersion/abbe", "(0, ", "number -20"});
+  expect_error(with_dispersion("{ \"abbe\": 0 }"),
+               {"/objects/0/dispersion/abbe", "(0, ", "number 0"});
+  expect_error(with_dispersion("{ \"cauchy_b\": -0.01 }"),
+               {"/objects/0/dispersion/cauchy_b", "[0, ", "number -0.01"});
+  expect_error(with_dispersion("{ \"abbe\": \"20\" }"),
+               {"/objects/0/dispersion/abbe", "a number", "string \"20\""});
+}
+
+TEST(MalformedScene, DispersionWithBothMembersOrNeither) {
+  expect_error(with_dispersion("{ \"abbe\": 20, \"cauchy_b\": 0.01 }"),
+               {"/objects/0/dispersion", "exactly one of \"abbe\" and \"cauchy_b\"",
+                "object {\"abbe\":20,\"cauchy_b\":0.01}"});
+  expect_error(with_dispersion("{}"),
+               {"/objects/0/dispersion", "exactly one of \"abbe\" and \"cauchy_b\"", "object {}"});
+  expect_error(with_dispersion("20"),
+               {"/objects/0/dispersion", "an object with \"abbe\" or \"cauchy_b\"", "number 20"});
+}
+
+TEST(MalformedScene, DispersionThatLeavesTheRangeOfAnIndex) {
+  // An Abbe number of 0.1 on n_d = 1.5 would take the index below 0 at the red end.
+  expect_error(
+      with_dispersion("{ \"abbe\": 0.1 }"),
+      {"/objects/0/dispersion", "keeps the index in (0, 1e6] from 400 to 700 nm", "at 700 nm"});
+  // A metal reflects only; a dispersion would be a glass's.
+  expect_error(replace("\"refraction_index\": 1.5",
+                       "\"refraction_index\": 100000, \"dispersion\": { \"abbe\": 30 }"),
+               {"/objects/0/dispersion", "no dispersion on a metal", "refraction_index 100000"});
+}
+
 TEST(MalformedScene, SpotConeAbove90Degrees) {
   expect_error(replace("\"cone_degrees\": 30", "\"cone_degrees\": 120"),
                {"/lights/0/cone_degrees", "(0, 90]", "number 120"});

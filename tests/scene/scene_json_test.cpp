@@ -154,6 +154,7 @@ SceneDescription everything_scene() {
   sphere.material = "glass";
   sphere.refraction_index = 1.52;
   sphere.attenuation = 0.25;
+  sphere.dispersion = DispersionDescription{DispersionDescription::Kind::abbe, 36.4};
   sphere.transform = {{TransformStep::Kind::scale, {1, 0.5, 2}, 0},
                       {TransformStep::Kind::rotate_x, {}, 12.5},
                       {TransformStep::Kind::rotate_y, {}, -45},
@@ -193,6 +194,8 @@ SceneDescription everything_scene() {
   tetra.name = "inline";
   tetra.geometry = mesh;
   tetra.material = "glass";
+  tetra.refraction_index = 1.7;
+  tetra.dispersion = DispersionDescription{DispersionDescription::Kind::cauchy_b, 0.0123};
   ObjectDescription imported;
   imported.name = "bunny";
   imported.geometry = MeshFile{"meshes/bunny.obj"};
@@ -229,6 +232,15 @@ TEST(SceneJson, EveryFeatureRoundTrips) {
   const auto& lens = d.objects[0];
   EXPECT_EQ(lens.refraction_index, 1.52);
   EXPECT_EQ(lens.attenuation, 0.25);
+  ASSERT_TRUE(lens.dispersion);
+  EXPECT_EQ(lens.dispersion->kind, DispersionDescription::Kind::abbe);
+  EXPECT_EQ(lens.dispersion->value, 36.4);
+  ASSERT_TRUE(d.objects[4].dispersion);
+  EXPECT_EQ(d.objects[4].dispersion->kind, DispersionDescription::Kind::cauchy_b);
+  EXPECT_EQ(d.objects[4].dispersion->value, 0.0123);
+  EXPECT_FALSE(d.objects[1].dispersion);
+  EXPECT_EQ(text.find("\"dispersion\""), text.rfind("\"dispersion\"", text.find("\"inline\"")))
+      << "only the two dispersive objects write the member";
   ASSERT_EQ(lens.transform.size(), 5u);
   EXPECT_EQ(lens.transform[0].kind, TransformStep::Kind::scale);
   EXPECT_EQ(lens.transform[0].value, Vec3(1, 0.5, 2));
@@ -301,6 +313,77 @@ TEST(SceneJson, UniformScaleIsSavedAsThreeFactors) {
   EXPECT_EQ(d.camera.width, 320);
   EXPECT_EQ(d.camera.height, 240);
   expect_round_trip(d);
+}
+
+// An object's "dispersion" (docs/scene-format.md): an Abbe number or Cauchy's B, anchored at its
+// refraction_index; the built object carries n(lambda), and one without the member has the plain
+// index at every wavelength.
+TEST(SceneJson, DispersionIsReadBuiltAndSavedBack) {
+  const std::string text = R"({
+    "format": "raystep-scene", "version": 1,
+    "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0] },
+    "materials": [ { "name": "m" } ],
+    "objects": [
+      { "name": "flint", "shape": { "type": "sphere" }, "material": "m",
+        "refraction_index": 1.62, "dispersion": { "abbe": 36 } },
+      { "name": "cauchy", "shape": { "type": "sphere" }, "material": "m",
+        "refraction_index": 1.5, "dispersion": { "cauchy_b": 0.0042 } },
+      { "name": "plain", "shape": { "type": "sphere" }, "material": "m", "refraction_index": 1.33 },
+      { "name": "zero", "shape": { "type": "sphere" }, "material": "m", "refraction_index": 1.4,
+        "dispersion": { "cauchy_b": 0 } }
+    ]
+  })";
+  std::vector<std::string> warnings;
+  const SceneDescription d = parse_scene_description(text, "prism.json", &warnings);
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(d.objects.size(), 4u);
+  ASSERT_TRUE(d.objects[0].dispersion);
+  EXPECT_EQ(d.objects[0].dispersion->kind, DispersionDescription::Kind::abbe);
+  EXPECT_EQ(d.objects[0].dispersion->value, 36.0);
+  ASSERT_TRUE(d.objects[1].dispersion);
+  EXPECT_EQ(d.objects[1].dispersion->kind, DispersionDescription::Kind::cauchy_b);
+  EXPECT_EQ(d.objects[1].dispersion->value, 0.0042);
+  EXPECT_FALSE(d.objects[2].dispersion);
+
+  const Scene scene = build_scene(d);
+  ASSERT_EQ(scene.objects.size(), 4u);
+  const Object& flint = scene.objects[0];
+  EXPECT_TRUE(flint.dispersion.dispersive());
+  EXPECT_NEAR(flint.dispersion.index_at(kFraunhoferD), 1.62, 1e-14);
+  EXPECT_NEAR(flint.index_at(kFraunhoferF) - flint.index_at(kFraunhoferC), 0.62 / 36.0, 1e-14);
+  EXPECT_EQ(scene.objects[1].dispersion.b, 0.0042);
+  EXPECT_NEAR(scene.objects[1].dispersion.index_at(kFraunhoferD), 1.5, 1e-14);
+  for (const Object* o : {&scene.objects[2], &scene.objects[3]}) {
+    EXPECT_FALSE(o->dispersion.dispersive()) << o->name;
+    EXPECT_EQ(o->dispersion.a, o->refraction_index) << o->name;
+    for (const auto& s : wavelength_samples()) {
+      EXPECT_EQ(o->dispersion.index_at(s.nm), o->refraction_index);
+      EXPECT_EQ(o->index_at(s.nm), o->refraction_index);
+    }
+  }
+  // Written back as it was written, and only where it was written.
+  const std::string saved = expect_round_trip(d);
+  EXPECT_NE(saved.find("\"dispersion\": {\n        \"abbe\": 36.0\n"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"dispersion\": {\n        \"cauchy_b\": 0.0042\n"), std::string::npos);
+  EXPECT_NE(saved.find("\"dispersion\": {\n        \"cauchy_b\": 0.0\n"), std::string::npos);
+  const auto plain = saved.find("\"plain\""), zero = saved.find("\"zero\"");
+  EXPECT_EQ(saved.substr(plain, zero - plain).find("dispersion"), std::string::npos);
+}
+
+TEST(SceneJson, AnUnknownMemberOfADispersionWarns) {
+  const std::string text = R"({
+    "format": "raystep-scene", "version": 1,
+    "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0] },
+    "materials": [ { "name": "m" } ],
+    "objects": [ { "shape": { "type": "sphere" }, "material": "m", "refraction_index": 1.5,
+                   "dispersion": { "abbe": 40, "nd": 1.5 } } ]
+  })";
+  std::vector<std::string> warnings;
+  const SceneDescription d = parse_scene_description(text, "typo.json", &warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("/objects/0/dispersion/nd"), std::string::npos) << warnings[0];
+  ASSERT_TRUE(d.objects[0].dispersion);
+  EXPECT_EQ(d.objects[0].dispersion->value, 40.0);
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ std::string validate(const std::string& file) {
 }
 
 TEST(scene_schema, shipped_and_saved_scenes_validate) {
-  std::vector<std::string> files = {test::source_path("scenes/showcase.json")};
+  std::vector<std::string> files = {test::source_path("scenes/showcase.json"),
+                                    test::source_path("scenes/prism.json")};
   for (const auto& e : fs::directory_iterator(test::source_path("lessons"))) {
     if (fs::exists(e.path() / "scene.json")) files.push_back((e.path() / "scene.json").string());
   }
@@ -29,8 +30,14 @@ TEST(scene_schema, shipped_and_saved_scenes_validate) {
                                    "/x.png --save-scene " + dir + "/saved.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   files.push_back(dir + "/saved.json");
+  // The prism's dispersion, as the writer writes it.
+  const auto p = test::run_command(
+      test::bin_path("raystep") + " render " + test::source_path("scenes/prism.json") +
+      " --width 8 --height 6 -q -o " + dir + "/p.png --save-scene " + dir + "/saved-prism.json");
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  files.push_back(dir + "/saved-prism.json");
   for (const auto& f : files) EXPECT_EQ(validate(f), "") << f;
-  EXPECT_GE(files.size(), 8u);
+  EXPECT_GE(files.size(), 10u);
 }
 
 }  // namespace
