@@ -26,6 +26,11 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--depth", o.depth, "Recursion depth: rays of this generation return Ia")
       ->check(CLI::Range(1, limits::kMaxDepth))
       ->capture_default_str();
+  app.add_option("--min-weight", o.min_weight,
+                 "Adaptive depth: rays that count for less than this in their pixel return Ia "
+                 "(0: off)")
+      ->check(finite_range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--transparency", o.transparency,
                  "Transparency model: simple (Kr, Kt of the triangle) or refraction (Fresnel)")
       ->check(CLI::IsMember({"simple", "refraction"}))
@@ -54,6 +59,7 @@ RenderOptions to_render_options(const CommonOptions& o) {
   RenderOptions r;
   r.stage = *parse_stage(o.stage);
   r.depth = o.depth;
+  r.min_weight = o.min_weight;
   r.transparency =
       o.transparency == "simple" ? TransparencyModel::simple : TransparencyModel::refraction;
   r.shadows = !o.no_shadows;

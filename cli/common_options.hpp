@@ -17,6 +17,7 @@ struct CommonOptions {
   std::string stage = "shadows";
   int width = 0, height = 0;  // 0: as the scene says
   int depth = 5;
+  double min_weight = 1.0 / 255.0;
   std::string transparency = "refraction";
   bool no_shadows = false;
   bool aa = false;

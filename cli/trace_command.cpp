@@ -115,7 +115,7 @@ int run_trace(const TraceArgs& a) {
                      "pixel " + std::to_string(current.first) + "," +
                          std::to_string(current.second) + " at --depth " +
                          std::to_string(options.depth) + " needs more than " + memory_limit_text() +
-                         "; lower --depth or trace fewer pixels");
+                         "; lower --depth, raise --min-weight or trace fewer pixels");
   }
   uint64_t bytes = 0;
   try {

@@ -196,7 +196,7 @@ Drawing draw_pixel(const PixelTree& pixel, const Scene& scene, const Filter& fil
         }
         continue;
       }
-      if (n.result.depth_limit) {
+      if (n.result.depth_limit || n.result.weight_cut) {
         seg.b = ray.origin + lengths.stub * dir;
         seg.stub = true;
       } else if (n.surface && finite(n.surface->point)) {
@@ -286,6 +286,9 @@ std::string describe_node(const TreeFile& tree, const PixelTree& pixel, const No
   } else if (n.result.depth_limit) {
     out += "  not traced: generation " + std::to_string(n.start.generation) + " reached --depth " +
            std::to_string(tree.options.depth) + "; returns the ambient light Ia\n";
+  } else if (n.result.weight_cut) {
+    out += "  not traced: its weight " + f(n.start.weight, "%.3g") +
+           " is below --min-weight; returns the ambient light Ia\n";
   } else if (!n.surface) {
     out += "  missed everything: the background colour\n";
   } else {
@@ -398,6 +401,8 @@ std::string describe_pixel(const TreeFile& tree, const PixelTree& pixel, const F
         out += "T " + f(n.result.color.r, "%.2f");
       } else if (n.result.depth_limit) {
         out += "depth limit";
+      } else if (n.result.weight_cut) {
+        out += "weight cut";
       } else if (n.surface) {
         out += "hit " + object_name(tree, n.surface->object);
       } else {

@@ -117,6 +117,7 @@ std::optional<RayDifference> compare_rays(const RayNode& a, const RayNode& b) {
       .field("direction", a.start.ray.direction, b.start.ray.direction)
       .field("t_max", a.start.t_max, b.start.t_max)
       .field("depth limit", a.result.depth_limit, b.result.depth_limit)
+      .field("weight cut", a.result.weight_cut, b.result.weight_cut)
       .field("hit", a.result.hit, b.result.hit)
       .field("surface", a.surface.has_value(), b.surface.has_value());
   if (a.surface && b.surface) compare_surface(w, *a.surface, *b.surface);

@@ -133,6 +133,9 @@ RenderOptions read_options(const Value& o, std::string* accel) {
       {"primary", "frames", "reflection", "refraction", "shading", "shadows", "hierarchies"}));
   r.stage = *s;
   r.depth = static_cast<int>(o.at("depth").integer(1, 1000));
+  // Absent in trees written before adaptive depth control, which traced every ray.
+  r.min_weight = 0.0;
+  if (auto w = o.get("min_weight")) r.min_weight = w->number();
   r.transparency = o.at("transparency").one_of({"simple", "refraction"}) == "simple"
                        ? TransparencyModel::simple
                        : TransparencyModel::refraction;
@@ -217,6 +220,13 @@ SurfaceRecord read_surface(const Value& s, std::array<Vec3, 3>* vertices) {
   const Value media = s.at("media");
   r.index_incident = media.at("incident").number();
   r.index_beyond = media.at("beyond").number();
+  if (auto crossed = s.get("crossed")) {  // absent in trees written before touching objects
+    for (const auto& f : crossed->items()) {
+      r.crossed.push_back({static_cast<uint32_t>(f.at("triangle").integer(0, kMaxIndex)),
+                           static_cast<uint32_t>(f.at("object").integer(0, kMaxIndex)),
+                           f.at("front_face").boolean()});
+    }
+  }
   return r;
 }
 
@@ -255,6 +265,9 @@ RayNode read_ray(const Value& v, std::array<double, 12>* frame, std::array<Vec3,
   n.start.t_max = v.at("t_max").number_or_null(std::numeric_limits<double>::infinity());
   n.result.hit = v.at("hit").boolean();
   n.result.depth_limit = v.at("depth_limit").boolean();
+  // Trees written before adaptive depth control have neither: every ray was traced.
+  if (auto w = v.get("weight")) n.start.weight = w->number();
+  if (auto cut = v.get("weight_cut")) n.result.weight_cut = cut->boolean();
   if (auto s = v.get("surface")) n.surface = read_surface(*s, vertices);
   if (auto s = v.get("secondary")) {
     SecondaryRecord r;

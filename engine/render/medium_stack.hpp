@@ -3,9 +3,9 @@
 // (index 1, no attenuation). Hitting an object's surface from the front (against its outward
 // normal) enters the object: it is pushed. Hitting from the back leaves it: it is removed,
 // wherever it stands in the stack. So nested objects (an air bubble in glass in water) get the
-// right pair of indices on every boundary. Touching objects modelled with two coincident
-// surfaces are crossed one after the other at (almost) zero distance: the ray leaves one and
-// enters the other, and the indices on each boundary follow from the stack.
+// right pair of indices on every boundary. Touching objects, modelled with two coincident
+// surfaces, are one interface: the ray crosses both faces at once, leaving one object and
+// entering the other in a single step (render/interface.hpp).
 #include <array>
 #include <cstdint>
 
@@ -17,6 +17,11 @@ class MediumStack {
 
   bool empty() const { return size_ == 0; }
   uint32_t top() const { return items_[size_ - 1]; }  // the object the ray is inside
+  bool contains(uint32_t object) const {
+    for (int i = 0; i < size_; ++i)
+      if (items_[i] == object) return true;
+    return false;
+  }
 
   MediumStack entering(uint32_t object) const {
     MediumStack s = *this;

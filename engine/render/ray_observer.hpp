@@ -23,6 +23,15 @@ struct RayStart {
   Frame frame;      // the world-to-ray-frame matrix actually used
   double t_max = 0; // infinity, or the distance to the light for a shadow feeler
   Vec2 pixel{0.0};  // the image point (sub-pixel with --aa) a primary ray goes through
+  // What its colour counts for in the pixel: the product of the Kr or Kt and the attenuations
+  // on its way from the eye (1 for a primary ray; a feeler has its surface ray's).
+  double weight = 1.0;
+};
+
+// One face a ray crossed at a hit (render/interface.hpp): touching objects give several.
+struct CrossedFace {
+  uint32_t triangle = 0, object = 0;
+  bool front_face = true;  // entered the object (else left it)
 };
 
 struct SurfaceRecord {
@@ -37,6 +46,9 @@ struct SurfaceRecord {
   std::optional<std::pair<int, int>> texel;  // nearest texel, when textured
   Color color{0.0};                   // C: the material colour or the texel
   double index_incident = 1.0, index_beyond = 1.0;  // media on either side
+  // Every face crossed at this point, nearest first: the one above, and the faces of objects
+  // that touch it there, which make one interface with it.
+  std::vector<CrossedFace> crossed;
 };
 
 struct SecondaryRecord {
@@ -70,6 +82,7 @@ struct RayResult {
   double attenuation = 1;  // exp(-delta d) of the medium this ray crossed
   bool hit = false;
   bool depth_limit = false;  // the ray was not traced: its generation reached --depth
+  bool weight_cut = false;   // the ray was not traced: its weight was below --min-weight
 };
 
 class RayObserver : public TraversalObserver {

@@ -6,6 +6,7 @@
 
 #include "accel/triangle_tester.hpp"
 #include "plugins/plug_ins.hpp"
+#include "render/interface.hpp"
 #include "shading/lights.hpp"
 #include "shading/surface_normal.hpp"
 #include "shading/whitted.hpp"
@@ -25,6 +26,12 @@ double offset_distance(const Vec3& p) {
 }
 
 // How many texture-coordinate units one world unit spans on this triangle (for footprints).
+// Whether a surface passes light on in this transparency model (lesson 4): only then can a
+// ray cross it into another medium.
+bool transmits(TransparencyModel model, const Material& m) {
+  return model == TransparencyModel::simple ? m.kt > 0.0 : m.part() > 0.0;
+}
+
 double uv_per_length(const Scene& scene, uint32_t tri) {
   const auto& t = scene.triangles[tri];
   const Vec2 a = scene.vertices[t.v[0]].uv, b = scene.vertices[t.v[1]].uv, c = scene.vertices[t.v[2]].uv;
@@ -58,7 +65,8 @@ Tracer::Tracer(const Scene& scene, const Accelerator& accel, const RenderOptions
       options_(options),
       textures_(textures),
       test_(triangle_test_for(options.stage)),
-      pixel_angle_(scene.camera.screen_width / scene.camera.width / scene.camera.screen_distance) {}
+      pixel_angle_(scene.camera.screen_width / scene.camera.width / scene.camera.screen_distance),
+      object_volumes_(object_volumes(scene)) {}
 
 TriangleTest Tracer::triangle_test_for(Stage stage) {
   if (stage == Stage::primary) return TriangleTest::world;
@@ -96,7 +104,7 @@ Color Tracer::sample(double px, double py, RayCounts& counts, RayObserver* obser
 
 Tracer::RayState Tracer::child(const RayState& parent, RayKind kind, const Vec3& origin_in_frame,
                                const Vec3& direction_in_frame, const MediumStack& media,
-                               double t) const {
+                               double t, double weight) const {
   RayState c;
   c.kind = kind;
   c.generation = parent.generation + 1;
@@ -104,6 +112,7 @@ Tracer::RayState Tracer::child(const RayState& parent, RayKind kind, const Vec3&
   c.frame = plugged::child_frame(parent.frame, origin_in_frame, direction_in_frame);
   c.media = media;
   c.distance = parent.distance + t;
+  c.weight = weight;
   c.pixel = parent.pixel;
   return c;
 }
@@ -114,7 +123,7 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   int id = -1;
   if (ctx.observer) {
     id = ctx.observer->begin_ray({ray.kind, ray.parent, ray.generation, world, ray.frame,
-                                  kInfinity, ray.pixel});
+                                  kInfinity, ray.pixel, ray.weight});
   }
   RayResult result;
   auto finish = [&](const Color& c) {
@@ -128,22 +137,26 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
     result.depth_limit = true;
     return finish(scene_.ambient);
   }
+  // Adaptive depth control: a ray that can add less than min_weight to its pixel stops here
+  // too, with the same answer as the depth limit (Hall and Greenberg; lesson 3).
+  if (ray.weight < options_.min_weight) {
+    result.weight_cut = true;
+    return finish(scene_.ambient);
+  }
   ++ctx.counts.by_kind[static_cast<size_t>(ray.kind)];
 
   // Step 2: the nearest hit.
   const RayQuery query{world, ray.frame, kInfinity};
   std::optional<Hit> hit = accel_.nearest(query, ctx.counts.traversal, ctx.observer);
-  const Object* medium = ray.media.empty() ? nullptr : &scene_.objects[ray.media.top()];
-  const double delta = medium ? medium->attenuation : 0.0;
   if (!hit) {
     // A ray that leaves through an open mesh travels forever through its medium.
-    result.attenuation = delta > 0.0 ? 0.0 : 1.0;
+    const bool absorbing = !ray.media.empty() && scene_.objects[ray.media.top()].attenuation > 0.0;
+    result.attenuation = absorbing ? 0.0 : 1.0;
     return finish(scene_.background * result.attenuation);
   }
   // Every accelerator finds the triangle; the stage's own test gives the distance and the
   // barycentric coordinates, so the image does not depend on which accelerator searched
   // (a search that already used the stage's test, like brute force, needs no second one).
-  const Triangle& tri = scene_.triangles[hit->triangle];
   if (accel_.triangle_test() != test_) {
     const TriangleTester test(query, test_);
     if (auto h = test(scene_.vertex(hit->triangle, 0), scene_.vertex(hit->triangle, 1),
@@ -155,48 +168,69 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   }
   result.hit = true;
 
+  // Lesson 4, objects that touch: the faces of other objects on this same surface are crossed
+  // with it, as one interface (render/interface.hpp). Only where the stack can change: a surface
+  // that passes light on, or one the ray leaves; an opaque front face just reflects.
+  const FaceCrossing nearest{hit->triangle, scene_.triangles[hit->triangle].object,
+                             glm::dot(world.direction, scene_.face_normal(hit->triangle)) < 0.0,
+                             hit->t, hit->u, hit->v};
+  InterfaceFaces faces;
+  faces.faces[0] = nearest;
+  faces.count = 1;
+  const Material& nearest_material = scene_.materials[scene_.triangles[nearest.triangle].material];
+  if (at_least(options_.stage, Stage::refraction) &&
+      (!nearest.front || transmits(options_.transparency, nearest_material))) {
+    faces = faces_at_interface(scene_, accel_, test_, query, nearest,
+                               offset_distance(world.at(hit->t)), ctx.counts.traversal);
+  }
+  const FaceCrossing& shown = shown_face(faces);
+  const Triangle& tri = scene_.triangles[shown.triangle];
   const Material& m = scene_.materials[tri.material];
-  const Object& object = scene_.objects[tri.object];
-  const double t = hit->t;
+  const double t = shown.t;
   const Vec3 point = world.at(t);
-  const Vec3 outward = glm::normalize(scene_.face_normal(hit->triangle));
-  const bool front = glm::dot(world.direction, outward) < 0.0;
+  const Vec3 outward = glm::normalize(scene_.face_normal(shown.triangle));
+  const bool front = shown.front;
   const Vec3 facing = front ? outward : -outward;  // geometric normal on the incident side
   const bool smooth = at_least(options_.stage, Stage::shading) && m.smooth;
-  Vec3 normal = smooth ? interpolated_normal(scene_, hit->triangle, hit->u, hit->v) : outward;
+  Vec3 normal = smooth ? interpolated_normal(scene_, shown.triangle, shown.u, shown.v) : outward;
   if (!front) normal = -normal;
 
   // The surface colour C: the material's, or its texture's from stage shading on.
   Color c = m.color;
   SurfaceRecord surface;
   if (at_least(options_.stage, Stage::shading) && m.texture >= 0) {
-    surface.uv = interpolated_uv(scene_, hit->triangle, hit->u, hit->v);
+    surface.uv = interpolated_uv(scene_, shown.triangle, shown.u, shown.v);
     const double cos_view = std::max(0.05, std::abs(glm::dot(world.direction, outward)));
     const double footprint = pixel_angle_ * (ray.distance + t) / cos_view *
-                             uv_per_length(scene_, hit->triangle);
+                             uv_per_length(scene_, shown.triangle);
     c = textures_.sample(m.texture, surface.uv, footprint);
     if (textures_.filter() == TextureFilter::nearest) surface.texel = textures_.nearest_texel(m.texture, surface.uv);
   }
 
-  // The media on either side (lesson 4).
-  const MediumStack beyond = front ? ray.media.entering(tri.object) : ray.media.leaving(tri.object);
-  const double n1 = front ? (medium ? medium->refraction_index : 1.0) : object.refraction_index;
+  // The media on either side (lesson 4): the ray travelled in the innermost of `before`, and
+  // goes on in the innermost of `beyond`.
+  const MediumStack before = media_before(ray.media, faces);
+  const MediumStack beyond = media_beyond(before, faces, object_volumes_);
+  const Object* medium = before.empty() ? nullptr : &scene_.objects[before.top()];
+  const double delta = medium ? medium->attenuation : 0.0;
+  const double n1 = medium ? medium->refraction_index : 1.0;
   const double n2 = beyond.empty() ? 1.0 : scene_.objects[beyond.top()].refraction_index;
 
   if (ctx.observer) {
     surface.t = t;
     surface.point = point;
-    surface.triangle = hit->triangle;
+    surface.triangle = shown.triangle;
     surface.object = tri.object;
     surface.material = tri.material;
-    surface.u = hit->u;
-    surface.v = hit->v;
+    surface.u = shown.u;
+    surface.v = shown.v;
     surface.geometric_normal = outward;
     surface.shading_normal = normal;
     surface.front_face = front;
     surface.color = c;
     surface.index_incident = n1;
     surface.index_beyond = n2;
+    for (const FaceCrossing& f : faces) surface.crossed.push_back({f.triangle, f.object, f.front});
     ctx.observer->surface(id, surface);
   }
 
@@ -228,13 +262,13 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   }
   if (sec.kr > 0.0) {
     RayState r = child(ray, RayKind::reflected, hit_in_frame + lift * facing_frame, sec.reflected,
-                       ray.media, t);
+                       before, t, ray.weight * result.attenuation * sec.kr);
     r.parent = id;
     result.reflected = sec.kr * trace(r, ctx);
   }
   if (sec.kt > 0.0 && sec.transmitted) {
     RayState r = child(ray, RayKind::refracted, hit_in_frame - lift * facing_frame,
-                       *sec.transmitted, beyond, t);
+                       *sec.transmitted, beyond, t, ray.weight * result.attenuation * sec.kt);
     r.parent = id;
     result.transmitted = sec.kt * trace(r, ctx);
   }
@@ -278,8 +312,8 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
     const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0;
     if (lit && feelers) {
       rec.transmittance = shadow_transmittance(plugged::child_frame(ray.frame, lifted, feeler),
-                                               glm::length(feeler), id, ray.generation,
-                                               &rec.blockers, &rec.feeler, ctx);
+                                               glm::length(feeler), ray, id, &rec.blockers,
+                                               &rec.feeler, ctx);
     }
     rec.arriving = lit ? light.intensity * rec.spot * rec.transmittance : Color(0.0);
     const LightTerms terms = plugged::light_terms(m, c, n, mirror, l, rec.arriving);
@@ -296,14 +330,15 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
   return sum;
 }
 
-Color Tracer::shadow_transmittance(const Frame& feeler, double distance, int parent,
-                                   int generation, std::vector<uint32_t>* blockers,
-                                   int* feeler_id, Context& ctx) const {
+Color Tracer::shadow_transmittance(const Frame& feeler, double distance, const RayState& from,
+                                   int parent, std::vector<uint32_t>* blockers, int* feeler_id,
+                                   Context& ctx) const {
   const Ray world{feeler.world_origin(), glm::normalize(feeler.world_direction())};
   ++ctx.counts.by_kind[static_cast<size_t>(RayKind::shadow)];
   int id = -1;
   if (ctx.observer) {
-    id = ctx.observer->begin_ray({RayKind::shadow, parent, generation + 1, world, feeler, distance, {}});
+    id = ctx.observer->begin_ray(
+        {RayKind::shadow, parent, from.generation + 1, world, feeler, distance, {}, from.weight});
   }
   *feeler_id = id;
   const RayQuery query{world, feeler, distance};

@@ -10,6 +10,7 @@
 // built in the current frame, where the incident ray is the +Z axis.
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "accel/accelerator.hpp"
 #include "render/medium_stack.hpp"
@@ -63,6 +64,7 @@ class Tracer {
     Frame frame;           // world -> this ray's frame
     MediumStack media;     // what it travels through
     double distance = 0;   // how far its ancestors travelled (for the texture footprint)
+    double weight = 1.0;   // Kr, Kt and attenuations from the eye: what its colour counts for
     Vec2 pixel{0.0};
   };
   struct Context {
@@ -75,10 +77,11 @@ class Tracer {
                        const Vec3& normal_in_frame,
                        const Vec3& geometric_in_frame, const Vec3& world_point, const Material& m,
                        const Color& c, int id, Context& ctx) const;
-  Color shadow_transmittance(const Frame& feeler, double distance, int parent, int generation,
+  Color shadow_transmittance(const Frame& feeler, double distance, const RayState& from, int parent,
                              std::vector<uint32_t>* blockers, int* feeler_id, Context& ctx) const;
   RayState child(const RayState& parent, RayKind kind, const Vec3& origin_in_frame,
-                 const Vec3& direction_in_frame, const MediumStack& media, double t) const;
+                 const Vec3& direction_in_frame, const MediumStack& media, double t,
+                 double weight) const;
 
   const Scene& scene_;
   const Accelerator& accel_;
@@ -86,6 +89,7 @@ class Tracer {
   const TextureSampler& textures_;
   TriangleTest test_;
   double pixel_angle_;  // the angle one pixel subtends at the eye, for texture footprints
+  std::vector<double> object_volumes_;  // which of two objects entered at once is inside
 };
 
 }  // namespace raystep

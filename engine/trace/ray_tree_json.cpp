@@ -53,6 +53,10 @@ json surface_json(const Scene& scene, const SurfaceRecord& s) {
   if (s.texel) j["texel"] = {s.texel->first, s.texel->second};
   j["color"] = vec(s.color);
   j["media"] = {{"incident", s.index_incident}, {"beyond", s.index_beyond}};
+  json crossed = json::array();
+  for (const CrossedFace& f : s.crossed)
+    crossed.push_back({{"triangle", f.triangle}, {"object", f.object}, {"front_face", f.front_face}});
+  j["crossed"] = crossed;
   return j;
 }
 
@@ -85,6 +89,8 @@ json node_json(const Scene& scene, const RayNode& n) {
   j["t_max"] = number_or_null(n.start.t_max);
   j["hit"] = n.result.hit;
   j["depth_limit"] = n.result.depth_limit;
+  j["weight"] = n.start.weight;
+  j["weight_cut"] = n.result.weight_cut;
   if (n.surface) j["surface"] = surface_json(scene, *n.surface);
   if (n.secondary) {
     const auto& s = *n.secondary;
@@ -115,6 +121,7 @@ json options_json(const TraceHeader& h) {
   const RenderOptions& o = h.options;
   return {{"stage", std::string(stage_name(o.stage))},
           {"depth", o.depth},
+          {"min_weight", o.min_weight},
           {"transparency", o.transparency == TransparencyModel::simple ? "simple" : "refraction"},
           {"shadows", o.shadows},
           {"antialias", o.antialias},

@@ -315,8 +315,9 @@ TEST(output_safety, a_path_that_is_not_utf8_is_no_json_error) {
   EXPECT_FALSE(fs::exists(dir + "/saved.json"));
 }
 
-// A ray tree too large for memory (glass between mirrors doubles the rays each generation) is
-// bad input -- lower --depth -- not a crash, and it leaves no partial file.
+// A ray tree too large for memory (glass between mirrors doubles the rays each generation, and
+// --min-weight 0 lets every one of them be traced) is bad input -- lower --depth -- not a
+// crash, and it leaves no partial file.
 TEST(output_safety, a_ray_tree_too_large_for_memory_is_a_clear_error) {
   if (test::kAddressSanitizer)
     GTEST_SKIP() << "ulimit -v leaves no room for AddressSanitizer's shadow memory";
@@ -334,7 +335,7 @@ TEST(output_safety, a_ray_tree_too_large_for_memory_is_a_clear_error) {
         "refraction_index": 1.0 } ] })";
   const auto r = test::run_command(
       "ulimit -v 1500000; " + raystep() + " trace " + dir +
-      "/hall.json --stage refraction --transparency simple --depth 64 --pixel 10,10 -o " + dir +
+      "/hall.json --stage refraction --transparency simple --depth 64 --min-weight 0 --pixel 10,10 -o " + dir +
       "/t.json");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("error: " + dir + "/t.json: expected a ray tree that fits in memory"),
