@@ -241,6 +241,12 @@ LightRecord read_light_term(const Value& l) {
   r.transmittance = l.at("transmittance").vec3();
   for (const auto& b : l.at("blockers").items())
     r.blockers.push_back(static_cast<uint32_t>(b.integer(0, kMaxIndex)));
+  if (auto a = l.get("absorption")) {  // absent in trees written before absorbing feelers
+    for (const auto& x : a->items()) r.absorption.push_back(x.number());
+    if (r.absorption.size() != r.blockers.size())
+      a->fail("one absorption factor per blocker (" + std::to_string(r.blockers.size()) + ")",
+              std::to_string(r.absorption.size()) + " factors");
+  }
   r.arriving = l.at("arriving").vec3();
   r.n_dot_l = l.at("n_dot_l").number();
   r.cos_alpha = l.at("cos_alpha").number();
@@ -268,6 +274,9 @@ RayNode read_ray(const Value& v, std::array<double, 12>* frame, std::array<Vec3,
   // Trees written before adaptive depth control have neither: every ray was traced.
   if (auto w = v.get("weight")) n.start.weight = w->number();
   if (auto cut = v.get("weight_cut")) n.result.weight_cut = cut->boolean();
+  // Trees written before dispersion, or of white light: no wavelength.
+  if (auto w = v.get("wavelength"); w && !w->raw().is_null()) n.start.wavelength = w->number();
+  if (auto w = v.get("spectral_weight")) n.start.spectral_weight = w->vec3();
   if (auto s = v.get("surface")) n.surface = read_surface(*s, vertices);
   if (auto s = v.get("secondary")) {
     SecondaryRecord r;

@@ -7,3 +7,6 @@ cd "$(dirname "$0")/.."
 mkdir -p out
 ./build/bin/raystep render scenes/showcase.json -o out/showcase.png >/dev/null
 echo "showcase image: $(pwd)/out/showcase.png"
+# The prism: dispersion, white light fanned into colours (lesson 4, going further).
+./build/bin/raystep render scenes/prism.json -o out/prism.png >/dev/null
+echo "prism image:    $(pwd)/out/prism.png"

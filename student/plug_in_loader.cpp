@@ -59,7 +59,7 @@ const std::vector<SlotAccess>& slots() {
       RAYSTEP_SLOT(5, interpolate_uv, Vec2(0), Vec2(1, 0), Vec2(0, 1), 0.25, 0.25),
       RAYSTEP_SLOT(5, nearest_texel, 8, 8, Vec2(0.3, 0.6)),
       RAYSTEP_SLOT(6, surface_transmission, TransparencyModel::refraction, material, 1.5, n, i),
-      RAYSTEP_SLOT(6, combine_crossings, std::vector<FeelerCrossing>{}),
+      RAYSTEP_SLOT(6, combine_crossings, std::vector<FeelerCrossing>{}, 1.0),
       RAYSTEP_SLOT(7, triangle_sphere, a, b, c),
       RAYSTEP_SLOT(7, node_sphere, std::vector<BoundingSphere>{BoundingSphere{}}),
       RAYSTEP_SLOT(7, octant, a, b),

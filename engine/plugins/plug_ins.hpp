@@ -68,7 +68,8 @@ struct PlugIns {
   // Lesson 6: shadows.
   double (*surface_transmission)(TransparencyModel model, const Material& m, double index,
                                  const Vec3& face_normal, const Vec3& direction) = nullptr;
-  FeelerResult (*combine_crossings)(const std::vector<FeelerCrossing>& along_the_feeler) = nullptr;
+  FeelerResult (*combine_crossings)(const std::vector<FeelerCrossing>& along_the_feeler,
+                                    double light_distance) = nullptr;
   // Lesson 7: the hierarchy of bounding spheres.
   BoundingSphere (*triangle_sphere)(const Vec3& a, const Vec3& b, const Vec3& c) = nullptr;
   BoundingSphere (*node_sphere)(const std::vector<BoundingSphere>& triangle_spheres) = nullptr;
@@ -171,9 +172,9 @@ inline double surface_transmission(TransparencyModel model, const Material& m, d
   if (detail::g_plug_ins && detail::g_plug_ins->surface_transmission) return detail::g_plug_ins->surface_transmission(model, m, index, face_normal, direction);
   return raystep::surface_transmission(model, m, index, face_normal, direction);
 }
-inline FeelerResult combine_crossings(const std::vector<FeelerCrossing>& along_the_feeler) {
-  if (detail::g_plug_ins && detail::g_plug_ins->combine_crossings) return detail::g_plug_ins->combine_crossings(along_the_feeler);
-  return raystep::combine_crossings(along_the_feeler);
+inline FeelerResult combine_crossings(const std::vector<FeelerCrossing>& along_the_feeler, double light_distance) {
+  if (detail::g_plug_ins && detail::g_plug_ins->combine_crossings) return detail::g_plug_ins->combine_crossings(along_the_feeler, light_distance);
+  return raystep::combine_crossings(along_the_feeler, light_distance);
 }
 inline BoundingSphere triangle_sphere(const Vec3& a, const Vec3& b, const Vec3& c) {
   if (detail::g_plug_ins && detail::g_plug_ins->triangle_sphere) return detail::g_plug_ins->triangle_sphere(a, b, c);

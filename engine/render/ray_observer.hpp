@@ -26,6 +26,10 @@ struct RayStart {
   // What its colour counts for in the pixel: the product of the Kr or Kt and the attenuations
   // on its way from the eye (1 for a primary ray; a feeler has its surface ray's).
   double weight = 1.0;
+  // After a dispersive refraction (optics/dispersion.hpp): the wavelength the ray carries, in
+  // nm, and its share of each colour channel; 0 and (1, 1, 1) for white light.
+  double wavelength = 0.0;
+  Color spectral_weight{1.0};
 };
 
 // One face a ray crossed at a hit (render/interface.hpp): touching objects give several.
@@ -65,7 +69,8 @@ struct LightRecord {
   double distance = 0;
   double spot = 1;           // the cone factor
   Color transmittance{1.0};  // what the feeler let through (1: unshadowed)
-  std::vector<uint32_t> blockers;  // triangles that the feeler crossed
+  std::vector<uint32_t> blockers;  // triangles that the feeler crossed, nearest first
+  std::vector<double> absorption;  // per blocker: exp(-delta d) of the path inside ending there
   Color arriving{0.0};       // Ij: intensity x spot x transmittance
   double n_dot_l = 0, cos_alpha = 0;
   Color diffuse{0.0}, specular{0.0};

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "accel/triangle_tester.hpp"
+#include "optics/dispersion.hpp"
 #include "plugins/plug_ins.hpp"
 #include "render/interface.hpp"
 #include "shading/lights.hpp"
@@ -31,6 +32,15 @@ double offset_distance(const Vec3& p) {
 bool transmits(TransparencyModel model, const Material& m) {
   return model == TransparencyModel::simple ? m.kt > 0.0 : m.part() > 0.0;
 }
+
+// An object's index for a ray of one wavelength (0: white light, the index at 587.56 nm);
+// the surrounding space (no object) is 1 at every wavelength.
+double index_of(const Object* o, double wavelength_nm) {
+  if (!o) return 1.0;
+  return wavelength_nm > 0.0 ? o->index_at(wavelength_nm) : o->refraction_index;
+}
+
+bool dispersive(const Object* o) { return o && o->dispersion.dispersive(); }
 
 double uv_per_length(const Scene& scene, uint32_t tri) {
   const auto& t = scene.triangles[tri];
@@ -113,6 +123,8 @@ Tracer::RayState Tracer::child(const RayState& parent, RayKind kind, const Vec3&
   c.media = media;
   c.distance = parent.distance + t;
   c.weight = weight;
+  c.wavelength = parent.wavelength;  // a wavelength, once split off, stays with its rays
+  c.spectral_weight = parent.spectral_weight;
   c.pixel = parent.pixel;
   return c;
 }
@@ -123,7 +135,8 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   int id = -1;
   if (ctx.observer) {
     id = ctx.observer->begin_ray({ray.kind, ray.parent, ray.generation, world, ray.frame,
-                                  kInfinity, ray.pixel, ray.weight});
+                                  kInfinity, ray.pixel, ray.weight, ray.wavelength,
+                                  ray.spectral_weight});
   }
   RayResult result;
   auto finish = [&](const Color& c) {
@@ -213,8 +226,9 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   const MediumStack beyond = media_beyond(before, faces, object_volumes_);
   const Object* medium = before.empty() ? nullptr : &scene_.objects[before.top()];
   const double delta = medium ? medium->attenuation : 0.0;
-  const double n1 = medium ? medium->refraction_index : 1.0;
-  const double n2 = beyond.empty() ? 1.0 : scene_.objects[beyond.top()].refraction_index;
+  const Object* entered = beyond.empty() ? nullptr : &scene_.objects[beyond.top()];
+  const double n1 = index_of(medium, ray.wavelength);
+  const double n2 = index_of(entered, ray.wavelength);
 
   if (ctx.observer) {
     surface.t = t;
@@ -266,11 +280,34 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
     r.parent = id;
     result.reflected = sec.kr * trace(r, ctx);
   }
-  if (sec.kt > 0.0 && sec.transmitted) {
+  const bool disperses = options_.transparency == TransparencyModel::refraction &&
+                         ray.wavelength == 0.0 && (dispersive(medium) || dispersive(entered));
+  if (sec.kt > 0.0 && sec.transmitted && !disperses) {
     RayState r = child(ray, RayKind::refracted, hit_in_frame - lift * facing_frame,
                        *sec.transmitted, beyond, t, ray.weight * result.attenuation * sec.kt);
     r.parent = id;
     result.transmitted = sec.kt * trace(r, ctx);
+  } else if (sec.kt > 0.0 && sec.transmitted) {
+    // Dispersion (optics/dispersion.hpp; lesson 4, going further): white light entering or
+    // leaving a dispersive medium splits into wavelengths, each bent by its own n1 and n2 and
+    // weighted by its share of each channel. Kt stays the split of the white ray (the index
+    // at 587.56 nm): only the directions depend on the wavelength here; each wavelength's own
+    // Fresnel splits come at the surfaces after this one.
+    Color sum(0.0);
+    for (const WavelengthSample& w : wavelength_samples()) {
+      const auto bent = plugged::refract(Vec3(0.0, 0.0, 1.0), n_frame, index_of(medium, w.nm),
+                                         index_of(entered, w.nm));
+      if (!bent) continue;  // reflected whole at this wavelength: nothing of it passes here
+      const double share = std::max({w.weight.r, w.weight.g, w.weight.b});
+      RayState r = child(ray, RayKind::refracted, hit_in_frame - lift * facing_frame,
+                         glm::normalize(bent->direction), beyond, t,
+                         ray.weight * result.attenuation * sec.kt * share);
+      r.parent = id;
+      r.wavelength = w.nm;
+      r.spectral_weight = w.weight;
+      sum += w.weight * trace(r, ctx);
+    }
+    result.transmitted = sec.kt * sum;
   }
 
   // Step 5: the local terms.
@@ -312,8 +349,7 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
     const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0;
     if (lit && feelers) {
       rec.transmittance = shadow_transmittance(plugged::child_frame(ray.frame, lifted, feeler),
-                                               glm::length(feeler), ray, id, &rec.blockers,
-                                               &rec.feeler, ctx);
+                                               glm::length(feeler), ray, id, rec, ctx);
     }
     rec.arriving = lit ? light.intensity * rec.spot * rec.transmittance : Color(0.0);
     const LightTerms terms = plugged::light_terms(m, c, n, mirror, l, rec.arriving);
@@ -331,8 +367,7 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
 }
 
 Color Tracer::shadow_transmittance(const Frame& feeler, double distance, const RayState& from,
-                                   int parent, std::vector<uint32_t>* blockers, int* feeler_id,
-                                   Context& ctx) const {
+                                   int parent, LightRecord& rec, Context& ctx) const {
   const Ray world{feeler.world_origin(), glm::normalize(feeler.world_direction())};
   ++ctx.counts.by_kind[static_cast<size_t>(RayKind::shadow)];
   int id = -1;
@@ -340,16 +375,17 @@ Color Tracer::shadow_transmittance(const Frame& feeler, double distance, const R
     id = ctx.observer->begin_ray(
         {RayKind::shadow, parent, from.generation + 1, world, feeler, distance, {}, from.weight});
   }
-  *feeler_id = id;
+  rec.feeler = id;
   const RayQuery query{world, feeler, distance};
   FeelerResult f = cast_feeler(scene_, accel_, options_.transparency, test_, query,
                                ctx.counts.traversal, ctx.observer);
   const double through = f.transmittance;
-  *blockers = std::move(f.blockers);
+  rec.blockers = std::move(f.blockers);
+  rec.absorption = std::move(f.absorption);
   if (ctx.observer) {
     RayResult r;
     r.color = Color(through);
-    r.hit = !blockers->empty();
+    r.hit = !rec.blockers.empty();
     ctx.observer->end_ray(id, r);
   }
   return Color(through);

@@ -65,6 +65,8 @@ class Tracer {
     MediumStack media;     // what it travels through
     double distance = 0;   // how far its ancestors travelled (for the texture footprint)
     double weight = 1.0;   // Kr, Kt and attenuations from the eye: what its colour counts for
+    double wavelength = 0.0;        // nm, after a dispersive refraction; 0: white light
+    Color spectral_weight{1.0};     // that wavelength's share of each channel
     Vec2 pixel{0.0};
   };
   struct Context {
@@ -77,8 +79,9 @@ class Tracer {
                        const Vec3& normal_in_frame,
                        const Vec3& geometric_in_frame, const Vec3& world_point, const Material& m,
                        const Color& c, int id, Context& ctx) const;
+  // The feeler from a lit point of `from` to a light; fills rec's feeler, blockers, absorption.
   Color shadow_transmittance(const Frame& feeler, double distance, const RayState& from, int parent,
-                             std::vector<uint32_t>* blockers, int* feeler_id, Context& ctx) const;
+                             LightRecord& rec, Context& ctx) const;
   RayState child(const RayState& parent, RayKind kind, const Vec3& origin_in_frame,
                  const Vec3& direction_in_frame, const MediumStack& media, double t,
                  double weight) const;

@@ -1,5 +1,8 @@
 #include "shadows/crossings.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "optics/transparency.hpp"
 #include "plugins/plug_ins.hpp"
 
@@ -17,8 +20,17 @@ double surface_transmission(TransparencyModel model, const Material& m, double i
   return part * (1.0 - plugged::fresnel(1.0, index, t->cos_incident, t->cos_transmitted));
 }
 
-FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings) {
+FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings,
+                               double light_distance) {
   FeelerResult r;
+  // The absorbing objects the feeler is inside: where it entered each, and which blocker that was.
+  struct Inside {
+    uint32_t object;
+    double t;
+    size_t blocker;
+    double attenuation;
+  };
+  std::vector<Inside> inside;
   for (size_t i = 0; i < crossings.size(); ++i) {
     const FeelerCrossing& c = crossings[i];
     const bool same_crossing = i > 0 && !r.blockers.empty() && crossings[i - 1].object == c.object &&
@@ -26,6 +38,26 @@ FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings) {
     if (same_crossing) continue;
     r.blockers.push_back(c.triangle);
     r.transmittance *= c.transmission;
+    double absorbed = 1.0;
+    if (c.attenuation > 0.0) {
+      const auto in = std::find_if(inside.begin(), inside.end(),
+                                   [&](const Inside& k) { return k.object == c.object; });
+      if (c.entering && in == inside.end()) {
+        inside.push_back({c.object, c.t, r.blockers.size() - 1, c.attenuation});
+      } else if (!c.entering) {
+        const double from = in == inside.end() ? 0.0 : in->t;  // never entered: started inside
+        absorbed = std::exp(-c.attenuation * (c.t - from));
+        if (in != inside.end()) inside.erase(in);
+      }
+    }
+    r.absorption.push_back(absorbed);
+    r.transmittance *= absorbed;
+  }
+  // Objects still entered hold the light: absorbed up to it.
+  for (const Inside& k : inside) {
+    const double absorbed = std::exp(-k.attenuation * std::max(0.0, light_distance - k.t));
+    r.absorption[k.blocker] *= absorbed;
+    r.transmittance *= absorbed;
   }
   return r;
 }

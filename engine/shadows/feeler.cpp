@@ -35,7 +35,10 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
           t = confirmed->t;
         }
         const double k = surface_transmission(scene, model, h.triangle, query.ray.direction);
-        crossings.push_back({t, h.triangle, scene.triangles[h.triangle].object, k});
+        const uint32_t object = scene.triangles[h.triangle].object;
+        const bool entering = glm::dot(query.ray.direction, scene.face_normal(h.triangle)) < 0.0;
+        crossings.push_back(
+            {t, h.triangle, object, k, entering, scene.objects[object].attenuation});
         if (k <= 0.0) opaque = true;
         return !opaque;
       },
@@ -52,9 +55,10 @@ FeelerResult cast_feeler(const Scene& scene, const Accelerator& accel, Transpare
     // none lets light through, whatever they are.
     r.transmittance = 0.0;
     for (const auto& c : crossings) r.blockers.push_back(c.triangle);
+    r.absorption.assign(r.blockers.size(), 1.0);
     return r;
   }
-  return plugged::combine_crossings(crossings);
+  return plugged::combine_crossings(crossings, query.t_max);
 }
 
 }  // namespace raystep

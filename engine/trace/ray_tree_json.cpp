@@ -55,7 +55,8 @@ json surface_json(const Scene& scene, const SurfaceRecord& s) {
   j["media"] = {{"incident", s.index_incident}, {"beyond", s.index_beyond}};
   json crossed = json::array();
   for (const CrossedFace& f : s.crossed)
-    crossed.push_back({{"triangle", f.triangle}, {"object", f.object}, {"front_face", f.front_face}});
+    crossed.push_back(
+        {{"triangle", f.triangle}, {"object", f.object}, {"front_face", f.front_face}});
   j["crossed"] = crossed;
   return j;
 }
@@ -69,6 +70,7 @@ json light_json(const LightRecord& l) {
   j["spot"] = l.spot;
   j["transmittance"] = vec(l.transmittance);
   j["blockers"] = l.blockers;
+  j["absorption"] = l.absorption;
   j["arriving"] = vec(l.arriving);
   j["n_dot_l"] = l.n_dot_l;
   j["cos_alpha"] = l.cos_alpha;
@@ -91,6 +93,11 @@ json node_json(const Scene& scene, const RayNode& n) {
   j["depth_limit"] = n.result.depth_limit;
   j["weight"] = n.start.weight;
   j["weight_cut"] = n.result.weight_cut;
+  // null for white light; after a dispersive refraction, the ray's wavelength in nm and its
+  // share of each channel (the parent's transmitted term is Kt times the sum of these shares
+  // times the children's colours).
+  j["wavelength"] = n.start.wavelength > 0.0 ? json(n.start.wavelength) : json(nullptr);
+  if (n.start.wavelength > 0.0) j["spectral_weight"] = vec(n.start.spectral_weight);
   if (n.surface) j["surface"] = surface_json(scene, *n.surface);
   if (n.secondary) {
     const auto& s = *n.secondary;
@@ -168,6 +175,9 @@ json header_json(const Scene& scene, const Accelerator& accel, const TraceHeader
                        {"attenuation", o.attenuation},
                        {"first_triangle", o.first_triangle},
                        {"triangle_count", o.triangle_count}});
+    // Cauchy's law n = a + b / lambda^2 (lambda in um), for an object that disperses.
+    if (o.dispersion.dispersive())
+      objects.back()["dispersion"] = {{"a", o.dispersion.a}, {"b", o.dispersion.b}};
   }
   j["objects"] = objects;
   json materials = json::array();

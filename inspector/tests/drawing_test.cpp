@@ -101,7 +101,7 @@ TEST(InspectDrawing, EachRayIsASegmentEndingWhereItStopped) {
     } else if (n.surface) {
       EXPECT_LT(glm::length(mine[0]->b - n.surface->point), 1e-12);
       EXPECT_FALSE(mine[0]->open);
-    } else if (n.result.depth_limit) {
+    } else if (n.result.depth_limit || n.result.weight_cut) {
       EXPECT_TRUE(mine[0]->stub);
     } else {
       EXPECT_TRUE(mine[0]->open);

@@ -35,13 +35,18 @@ double surface_transmission(TransparencyModel model, const Material& m, double i
 
 // What the whole feeler lets through, and which surfaces it crossed.
 //   along_the_feeler: every triangle the feeler hit before the light, sorted by distance t (two
-//                     hits at the same t: the lower triangle index first); each with its object
-//                     and its `transmission` (your surface_transmission of that crossing).
-// Returns the transmittance (1: the light arrives whole; 0: shadowed) and `blockers`: one
-// triangle per surface crossed, nearest first. (README section 2: when are two hits one
-// crossing?)
-FeelerResult combine_crossings(const std::vector<FeelerCrossing>& along_the_feeler) {
+//                     hits at the same t: the lower triangle index first); each with its object,
+//                     its `transmission` (your surface_transmission of that crossing), whether
+//                     it is `entering` its object and the object's `attenuation` delta;
+//   light_distance:   where the feeler ends, at the light.
+// Returns the transmittance (1: the light arrives whole; 0: shadowed), `blockers`: one
+// triangle per surface crossed, nearest first, and `absorption`: one number per blocker, the
+// exp(-delta d) of the path inside an object that ends at that blocker, 1 where none ends.
+// (README section 2: when are two hits one crossing? Where does a path inside begin and end?)
+FeelerResult combine_crossings(const std::vector<FeelerCrossing>& along_the_feeler,
+                               double light_distance) {
   (void)along_the_feeler;
+  (void)light_distance;
   not_written_yet();  // replace this line with your code
 }
 

@@ -132,32 +132,55 @@ SlotVerdict check_surface_transmission(const PlugIns& yours) {
 
 // --- combine_crossings ------------------------------------------------------------------------
 
-std::string describe(const std::vector<FeelerCrossing>& crossings) {
-  if (crossings.empty()) return "no crossing";
+// One feeler as the engine hands it over: its crossings in order, and where its light is.
+struct Feeler {
+  std::vector<FeelerCrossing> crossings;
+  double light_distance = 10.0;
+};
+
+std::string describe(const Feeler& f) {
+  if (f.crossings.empty()) return "no crossing, light at " + show(f.light_distance);
   std::string s;
-  for (const auto& c : crossings) {
+  for (const auto& c : f.crossings) {
     s += s.empty() ? "" : ", ";
-    char b[160];
-    std::snprintf(b, sizeof b, "{t %.17g, triangle %u, object %u, transmission %s}", c.t,
-                  c.triangle, c.object, show(c.transmission).c_str());
+    char b[200];
+    std::snprintf(b, sizeof b, "{t %.17g, triangle %u, object %u, transmission %s", c.t, c.triangle,
+                  c.object, show(c.transmission).c_str());
     s += b;
+    if (c.attenuation > 0.0)
+      s += std::string(c.entering ? ", entering" : ", leaving") + ", attenuation " +
+           show(c.attenuation);
+    s += "}";
   }
-  return s;
+  return s + "; light at " + show(f.light_distance);
 }
 
 std::string describe(const FeelerResult& r) {
   std::string s = "transmittance " + show(r.transmittance) + ", blockers [";
   for (size_t i = 0; i < r.blockers.size(); ++i)
     s += (i ? ", " : "") + std::to_string(r.blockers[i]);
-  return s + "]";
+  s += "]";
+  if (std::any_of(r.absorption.begin(), r.absorption.end(), [](double a) { return a != 1.0; }) ||
+      r.absorption.size() != r.blockers.size()) {
+    s += ", absorption [";
+    for (size_t i = 0; i < r.absorption.size(); ++i) s += (i ? ", " : "") + show(r.absorption[i]);
+    s += "]";
+  }
+  return s;
 }
 
 bool same(const FeelerResult& a, const FeelerResult& b) {
-  return close(a.transmittance, b.transmittance) && a.blockers == b.blockers;
+  if (!close(a.transmittance, b.transmittance) || a.blockers != b.blockers) return false;
+  if (a.absorption.size() != b.absorption.size()) return false;
+  for (size_t i = 0; i < a.absorption.size(); ++i)
+    if (!close(a.absorption[i], b.absorption[i])) return false;
+  return true;
 }
 
 // The ways of deciding that two neighbouring hits are one crossing: the engine's (same object,
-// same distance to a relative 1e-9), and the classic wrong ones.
+// same distance to a relative 1e-9), and the classic wrong ones. These variants leave the
+// absorption out (1 for every blocker): on a feeler through objects that absorb nothing they
+// are what a student with that one mistake returns.
 enum class Merge { engine, none, exact_distance, any_object, any_distance };
 
 FeelerResult combine(const std::vector<FeelerCrossing>& cs, Merge merge, bool multiply = true) {
@@ -188,6 +211,7 @@ FeelerResult combine(const std::vector<FeelerCrossing>& cs, Merge merge, bool mu
     }
     if (one) continue;
     r.blockers.push_back(cs[i].triangle);
+    r.absorption.push_back(1.0);
     if (multiply)
       r.transmittance *= cs[i].transmission;
     else
@@ -196,8 +220,9 @@ FeelerResult combine(const std::vector<FeelerCrossing>& cs, Merge merge, bool mu
   return r;
 }
 
-std::string combine_hint(const std::vector<FeelerCrossing>& cs, const FeelerResult& mine,
-                         const FeelerResult& engine) {
+std::string combine_hint(const Feeler& f, const FeelerResult& mine, const FeelerResult& engine) {
+  const std::vector<FeelerCrossing>& cs = f.crossings;
+  const FeelerResult unabsorbed = combine(cs, Merge::engine);
   if (engine.blockers.size() > 1 && mine.blockers.size() <= 1 &&
       close(mine.transmittance, cs.front().transmission))
     return "the first blocker only: a feeler must see every surface up to the light, and multiply "
@@ -208,6 +233,15 @@ std::string combine_hint(const std::vector<FeelerCrossing>& cs, const FeelerResu
     return "transmissions added instead of multiplied: each surface lets through its share of what "
            "reached it, "
            "so the shares multiply";
+  if (mine.blockers == engine.blockers && !close(engine.transmittance, unabsorbed.transmittance) &&
+      close(mine.transmittance, unabsorbed.transmittance))
+    return "the absorption left out: between entering an object of attenuation delta and leaving "
+           "it, the light keeps exp(-delta d), d the distance between the two crossings";
+  if (mine.blockers == engine.blockers && !close(mine.transmittance, engine.transmittance) &&
+      std::any_of(cs.begin(), cs.end(), [](const FeelerCrossing& c) { return c.attenuation > 0; }))
+    return "where a path inside begins and ends: from the crossing that enters the object to the "
+           "one that leaves it; from the feeler's start (t = 0) when it leaves an object it never "
+           "entered; up to light_distance when it enters one it never leaves";
   if (same(mine, combine(cs, Merge::none)))
     return "no merge of one surface's crossings at one distance: a feeler through an edge shared "
            "by two triangles "
@@ -234,40 +268,60 @@ std::string combine_hint(const std::vector<FeelerCrossing>& cs, const FeelerResu
     return "of the hits merged into one crossing, the blocker listed is the first of them (the "
            "lower triangle index)";
   }
+  if (mine.blockers == engine.blockers && close(mine.transmittance, engine.transmittance))
+    return "one absorption factor per blocker, exp(-delta d) at the blocker where a path inside "
+           "ends, 1 at the others";
   return "";
 }
 
 // Feelers as a scene makes them: sorted by distance (ties by triangle index), with surfaces
 // entered and left, opaque ones, shared edges (two hits of one object at one distance, equal or
-// a few ulps apart), and different objects touching at one distance.
-std::vector<std::vector<FeelerCrossing>> crossing_lists() {
-  std::vector<std::vector<FeelerCrossing>> out;
-  out.push_back({});
-  out.push_back({{1.5, 7, 0, 0.86}});
-  out.push_back({{1.5, 7, 0, 0.0}});
-  out.push_back({{1.0, 3, 1, 0.86}, {2.0, 9, 1, 0.7}});                     // a ball: in, then out
-  out.push_back({{1.0, 3, 1, 0.86}, {1.0, 4, 1, 0.86}, {2.0, 9, 1, 0.7}});  // in through an edge
-  out.push_back({{1.0, 3, 1, 0.86}, {1.0, 4, 2, 0.5}, {2.0, 9, 1, 0.7}});   // two objects touching
-  out.push_back(
-      {{1.0, 3, 1, 0.86}, {1.0 + 2e-16, 4, 1, 0.86}, {2.0, 9, 1, 0.7}, {2.0, 10, 1, 0.7}});
-  out.push_back(
-      {{0.5, 12, 2, 0.9}, {0.5, 13, 2, 0.9}, {0.5, 14, 2, 0.9}, {3.0, 2, 0, 0.0}});  // a vertex
+// a few ulps apart), different objects touching at one distance, and objects that absorb:
+// crossed through, a feeler that starts inside one, a light inside one, one inside another.
+std::vector<Feeler> feelers() {
+  std::vector<Feeler> out;
+  auto add = [&](std::vector<FeelerCrossing> cs, double light = 10.0) {
+    out.push_back({std::move(cs), light});
+  };
+  add({});
+  add({{1.5, 7, 0, 0.86}});
+  add({{1.5, 7, 0, 0.0}});
+  add({{1.0, 3, 1, 0.86}, {2.0, 9, 1, 0.7}});                     // a ball: in, then out
+  add({{1.0, 3, 1, 0.86}, {1.0, 4, 1, 0.86}, {2.0, 9, 1, 0.7}});  // in through an edge
+  add({{1.0, 3, 1, 0.86}, {1.0, 4, 2, 0.5}, {2.0, 9, 1, 0.7}});   // two objects touching
+  add({{1.0, 3, 1, 0.86}, {1.0 + 2e-16, 4, 1, 0.86}, {2.0, 9, 1, 0.7}, {2.0, 10, 1, 0.7}});
+  add({{0.5, 12, 2, 0.9}, {0.5, 13, 2, 0.9}, {0.5, 14, 2, 0.9}, {3.0, 2, 0, 0.0}});  // a vertex
+  // Absorbing glass (delta 0.3): a ball crossed through 1 unit of it; a feeler that starts
+  // inside; a light inside; a bubble-free ball inside an absorbing block; an absorbing ball
+  // entered through an edge.
+  add({{1.0, 3, 1, 0.86, true, 0.3}, {2.0, 9, 1, 0.86, false, 0.3}});
+  add({{0.75, 9, 1, 0.86, false, 0.3}});
+  add({{1.0, 3, 1, 0.86, true, 0.3}}, 2.5);
+  add({{1.0, 20, 4, 0.9, true, 0.1},
+       {1.5, 3, 1, 0.86, true, 0.3},
+       {2.5, 9, 1, 0.86, false, 0.3},
+       {4.0, 21, 4, 0.9, false, 0.1}});
+  add({{1.0, 3, 1, 0.86, true, 0.3}, {1.0, 4, 1, 0.86, true, 0.3}, {3.0, 9, 1, 0.86, false, 0.3}});
   std::mt19937 rng(606);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < 300; ++k) {
     std::vector<FeelerCrossing> cs;
     double t = 0.01 + u(rng);
     const int surfaces = 1 + static_cast<int>(u(rng) * 5);
+    const double delta[3] = {0.0, u(rng) < 0.5 ? 0.0 : 0.5 * u(rng), 0.2};
+    bool inside[3] = {false, u(rng) < 0.3, false};  // object 1 may hold the feeler's start
     for (int s = 0; s < surfaces; ++s) {
       const auto object = static_cast<uint32_t>(u(rng) * 3);
       const double share = u(rng) < 0.1 ? 0.0 : 0.3 + 0.7 * u(rng);
       auto triangle = static_cast<uint32_t>(u(rng) * 1000);
+      const bool entering = !inside[object];
+      inside[object] = entering;
       const double r = u(rng);
       const int hits = r < 0.6 ? 1 : r < 0.9 ? 2 : 3;  // 2 or 3: an edge or a vertex
       for (int h = 0; h < hits; ++h) {
         const double tie =
             h == 0 || u(rng) < 0.5 ? t : std::nextafter(std::nextafter(t, 10.0), 10.0);
-        cs.push_back({tie, triangle, object, share});
+        cs.push_back({tie, triangle, object, share, entering, delta[object]});
         triangle += 1 + static_cast<uint32_t>(u(rng) * 5);
       }
       if (u(rng) < 0.15) {  // another object touching this one at the same distance
@@ -275,7 +329,7 @@ std::vector<std::vector<FeelerCrossing>> crossing_lists() {
       }
       t += 0.05 + u(rng);
     }
-    out.push_back(cs);
+    add(cs, t + u(rng));
   }
   return out;
 }
@@ -284,15 +338,15 @@ SlotVerdict check_combine_crossings(const PlugIns& yours) {
   const char* slot = "combine_crossings";
   if (!yours.combine_crossings) return not_written(slot);
   int inputs = 0;
-  for (const auto& cs : crossing_lists()) {
+  for (const Feeler& f : feelers()) {
     ++inputs;
-    const FeelerResult mine = yours.combine_crossings(cs);
-    const FeelerResult engine = combine_crossings(cs);
+    const FeelerResult mine = yours.combine_crossings(f.crossings, f.light_distance);
+    const FeelerResult engine = combine_crossings(f.crossings, f.light_distance);
     if (same(mine, engine)) continue;
-    return failed(slot, "crossings along the feeler " + describe(cs), describe(mine),
+    return failed(slot, "crossings along the feeler " + describe(f), describe(mine),
                   describe(engine),
                   "transmittance " + difference(mine.transmittance, engine.transmittance),
-                  combine_hint(cs, mine, engine));
+                  combine_hint(f, mine, engine));
   }
   return passed(slot, inputs);
 }

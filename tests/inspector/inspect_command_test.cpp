@@ -450,10 +450,18 @@ TEST(InspectCommand, BadInputExitsTwoWithAMessageNamingTheFileAndPlace) {
       {"blocker-lacking",
        [](nlohmann::json& j) {
          j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["blockers"] = {70000};
+         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["absorption"] = {1.0};
        },
        "",
        {"blocker-lacking.json: at /pixels/0/samples/0/rays/0/lights/0/blockers/0: expected a "
         "triangle of"}},
+      {"absorption-count",
+       [](nlohmann::json& j) {
+         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["absorption"] = {1.0, 1.0, 1.0};
+       },
+       "",
+       {"absorption-count.json: at /pixels/0/samples/0/rays/0/lights/0/absorption: expected one "
+        "absorption factor per blocker"}},
       {"object-lacking",
        [](nlohmann::json& j) { j["pixels"][0]["samples"][0]["rays"][0]["surface"]["object"] = 40; },
        "",

@@ -47,7 +47,7 @@ const Trees& trees() {
     out.yours = out.dir + "/yours.json";
     const std::string trace = shell_quote(bin_path("raystep")) + " trace " +
                               shell_quote(source_path("lessons/04-refraction/scene.json")) +
-                              " --stage refraction --pixel 230,150 ";
+                              " --stage refraction --pixel 230,150 --min-weight 0 ";  // whole trees
     run_command(trace + "-o " + shell_quote(out.engine));
     run_command(trace + "--transparency simple -o " + shell_quote(out.yours));
     out.other_scene = out.dir + "/lesson1.json";

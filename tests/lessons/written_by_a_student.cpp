@@ -4,6 +4,10 @@
 // to check that code which is right but not the engine's passes every lesson's check and gives
 // the engine's picture, to the last visible bit: the checks are not so strict that only the
 // engine's own arithmetic passes them.
+#include <algorithm>
+#include <cmath>
+#include <map>
+
 #include "student/lesson_api.hpp"
 
 namespace raystep::student {
@@ -172,9 +176,13 @@ double surface_transmission(TransparencyModel model, const Material& m, double i
   return m.part() - m.part() * plugged::fresnel(1.0, index, t->cos_incident, t->cos_transmitted);
 }
 
-FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings) {
+// The absorption: where each absorbing object was entered (a map, where the engine keeps a
+// list), the path inside absorbed at the exit, or from the start, or up to the light.
+FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings,
+                               double light_distance) {
   FeelerResult r;
   const FeelerCrossing* previous = nullptr;
+  std::map<uint32_t, std::pair<double, size_t>> entered;  // object -> (t, blocker)
   for (const FeelerCrossing& c : crossings) {
     const bool same =
         previous && previous->object == c.object && c.t - previous->t <= 1e-9 * (1.0 + c.t);
@@ -182,6 +190,26 @@ FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings) {
     if (same) continue;
     r.blockers.push_back(c.triangle);
     r.transmittance *= c.transmission;
+    double kept = 1.0;
+    if (c.attenuation > 0.0) {
+      auto e = entered.find(c.object);
+      if (c.entering) {
+        if (e == entered.end()) entered[c.object] = {c.t, r.blockers.size() - 1};
+      } else {
+        kept = std::exp(-c.attenuation * (c.t - (e == entered.end() ? 0.0 : e->second.first)));
+        if (e != entered.end()) entered.erase(e);
+      }
+    }
+    r.absorption.push_back(kept);
+    r.transmittance *= kept;
+  }
+  for (const auto& [object, at] : entered) {
+    double delta = 0.0;
+    for (const FeelerCrossing& c : crossings)
+      if (c.object == object) delta = c.attenuation;
+    const double kept = std::exp(-delta * std::max(0.0, light_distance - at.first));
+    r.absorption[at.second] *= kept;
+    r.transmittance *= kept;
   }
   return r;
 }

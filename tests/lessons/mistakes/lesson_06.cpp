@@ -7,11 +7,12 @@ using namespace raystep;
 
 // The first blocker only: the feeler stops at the first surface and takes its share for the
 // whole way, so the light behind the glass ball's first surface is never dimmed by its second.
-FeelerResult first_blocker(const std::vector<FeelerCrossing>& crossings) {
+FeelerResult first_blocker(const std::vector<FeelerCrossing>& crossings, double) {
   FeelerResult r;
   if (crossings.empty()) return r;
   r.transmittance = crossings.front().transmission;
   r.blockers.push_back(crossings.front().triangle);
+  r.absorption.push_back(1.0);
   return r;
 }
 
@@ -30,8 +31,8 @@ double normal_as_given(TransparencyModel model, const Material& m, double index,
 
 // Transmissions added: each surface's share summed, as if the light could pass twice as well
 // through two panes as through one.
-FeelerResult added(const std::vector<FeelerCrossing>& crossings) {
-  FeelerResult r = combine_crossings(crossings);
+FeelerResult added(const std::vector<FeelerCrossing>& crossings, double light_distance) {
+  FeelerResult r = combine_crossings(crossings, light_distance);
   r.transmittance = 0.0;
   for (size_t i = 0; i < crossings.size(); ++i) {
     const bool same_crossing = i > 0 && crossings[i - 1].object == crossings[i].object &&
@@ -49,10 +50,11 @@ double no_fresnel(TransparencyModel model, const Material& m, double index, cons
 }
 
 // No merge: every hit is a crossing, so a feeler through a shared edge crosses the surface twice.
-FeelerResult every_hit(const std::vector<FeelerCrossing>& crossings) {
+FeelerResult every_hit(const std::vector<FeelerCrossing>& crossings, double) {
   FeelerResult r;
   for (const auto& c : crossings) {
     r.blockers.push_back(c.triangle);
+    r.absorption.push_back(1.0);  // and no absorption: a second mistake, found later
     r.transmittance *= c.transmission;
   }
   return r;
