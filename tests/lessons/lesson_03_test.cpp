@@ -9,6 +9,7 @@
 #include "support/images.hpp"
 #include "support/paths.hpp"
 #include "trace/ray_tree.hpp"
+#include "support/trace_sample.hpp"
 
 namespace raystep {
 namespace {
@@ -32,13 +33,7 @@ TEST(lesson_03, the_traced_pixel_bounces_to_the_depth_limit) {
   const Scene scene = build_scene(load_scene_description(test::source_path(kScene)));
   RenderOptions options;
   options.stage = Stage::reflection;
-  const auto accel = make_accelerator(scene, options);
-  const TextureSampler textures(scene, options.texture_filter);
-  const Tracer tracer(scene, *accel, options, textures);
-  RayTreeRecorder recorder;
-  RayCounts counts;
-  tracer.sample(239.5, 70.5, counts, &recorder);
-  const RayTree tree = recorder.take();
+  const RayTree tree = test::trace_sample(scene, options, 239.5, 70.5);
   ASSERT_EQ(tree.rays.size(), 6u);
   for (int k = 0; k < 5; ++k) {
     SCOPED_TRACE(k);

@@ -12,6 +12,7 @@
 #include "support/images.hpp"
 #include "support/paths.hpp"
 #include "trace/ray_tree.hpp"
+#include "support/trace_sample.hpp"
 
 namespace raystep {
 namespace {
@@ -36,13 +37,7 @@ TEST(lesson_04, the_traced_pixel_shows_a_fresnel_split_and_total_internal_reflec
   const Scene scene = build_scene(load_scene_description(test::source_path(kScene)));
   RenderOptions options;
   options.stage = Stage::refraction;
-  const auto accel = make_accelerator(scene, options);
-  const TextureSampler textures(scene, options.texture_filter);
-  const Tracer tracer(scene, *accel, options, textures);
-  RayTreeRecorder recorder;
-  RayCounts counts;
-  tracer.sample(196.5, 110.5, counts, &recorder);
-  const RayTree tree = recorder.take();
+  const RayTree tree = test::trace_sample(scene, options, 196.5, 110.5);
   ASSERT_GE(tree.rays.size(), 3u);
   const RayNode& top = tree.rays[0];
   ASSERT_TRUE(top.surface && top.secondary && top.secondary->fresnel);

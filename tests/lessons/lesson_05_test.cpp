@@ -11,6 +11,7 @@
 #include "support/images.hpp"
 #include "support/paths.hpp"
 #include "trace/ray_tree.hpp"
+#include "support/trace_sample.hpp"
 
 namespace raystep {
 namespace {
@@ -36,13 +37,7 @@ TEST(lesson_05, the_traced_pixel_is_the_whitted_sum) {
   const Scene scene = build_scene(load_scene_description(test::source_path(kScene)));
   RenderOptions options;
   options.stage = Stage::shading;
-  const auto accel = make_accelerator(scene, options);
-  const TextureSampler textures(scene, options.texture_filter);
-  const Tracer tracer(scene, *accel, options, textures);
-  RayTreeRecorder recorder;
-  RayCounts counts;
-  tracer.sample(205.5, 106.5, counts, &recorder);
-  const RayTree tree = recorder.take();
+  const RayTree tree = test::trace_sample(scene, options, 205.5, 106.5);
   const RayNode& ray = tree.root();
   ASSERT_TRUE(ray.surface.has_value());
   EXPECT_EQ(scene.objects[ray.surface->object].name, "smooth ball");

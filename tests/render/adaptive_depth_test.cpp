@@ -13,6 +13,7 @@
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
 #include "support/paths.hpp"
+#include "support/trace_sample.hpp"
 #include "trace/ray_tree.hpp"
 
 namespace raystep {
@@ -30,13 +31,9 @@ Scene load(const std::string& relative, int width = 0, int height = 0) {
 // The rays one sample of pixel (x, y) traces, and its tree.
 uint64_t rays_of_pixel(const Scene& scene, const RenderOptions& options, int x, int y,
                        RayTree* tree = nullptr) {
-  const auto accel = make_accelerator(scene, options);
-  const TextureSampler textures(scene, options.texture_filter);
-  const Tracer tracer(scene, *accel, options, textures);
-  RayTreeRecorder recorder;
   RayCounts counts;
-  tracer.sample(x + 0.5, y + 0.5, counts, tree ? &recorder : nullptr);
-  if (tree) *tree = recorder.take();
+  RayTree traced = test::trace_sample(scene, options, x + 0.5, y + 0.5, &counts);
+  if (tree) *tree = std::move(traced);
   return counts.total();
 }
 

@@ -13,6 +13,7 @@
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
 #include "support/paths.hpp"
+#include "support/trace_sample.hpp"
 #include "trace/ray_tree.hpp"
 
 namespace raystep {
@@ -60,13 +61,7 @@ TEST(dispersion_render, every_wavelength_obeys_snells_law_with_its_own_index) {
   const Scene scene = build_scene(prism_description(400, 300));
   RenderOptions o;
   o.accel = AccelKind::bvh;
-  const auto accel = make_accelerator(scene, o);
-  const TextureSampler textures(scene, o.texture_filter);
-  const Tracer tracer(scene, *accel, o, textures);
-  RayTreeRecorder recorder;
-  RayCounts counts;
-  tracer.sample(200.5, 150.5, counts, &recorder);
-  const RayTree tree = recorder.take();
+  const RayTree tree = test::trace_sample(scene, o, 200.5, 150.5);
   const RayNode& root = tree.root();
   ASSERT_TRUE(root.surface);
   const Object& prism = scene.objects[root.surface->object];

@@ -10,6 +10,7 @@
 #include "render/tracer.hpp"
 #include "scene/build.hpp"
 #include "scene/shapes.hpp"
+#include "support/trace_sample.hpp"
 #include "trace/ray_tree.hpp"
 
 namespace raystep {
@@ -90,13 +91,7 @@ RayTree trace_one(Scene scene, const Vec3& from, const Vec3& direction,
   options.stage = stage;
   options.depth = 12;
   options.accel = AccelKind::bvh;
-  const auto accel = make_accelerator(scene, options);
-  const TextureSampler textures(scene, options.texture_filter);
-  const Tracer tracer(scene, *accel, options, textures);
-  RayTreeRecorder recorder;
-  RayCounts counts;
-  tracer.sample(0.5, 0.5, counts, &recorder);
-  return recorder.take();
+  return test::trace_sample(scene, options, 0.5, 0.5);
 }
 
 // The refracted child of a ray, or null.
