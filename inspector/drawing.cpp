@@ -85,18 +85,6 @@ std::string f(double x, const char* format = "%.4g") {
   return b;
 }
 
-const char* light_type_name(LightType t) {
-  switch (t) {
-    case LightType::omni:
-      return "omni";
-    case LightType::spot:
-      return "spot";
-    case LightType::spot_falloff:
-      return "spot_falloff";
-  }
-  return "";
-}
-
 std::string object_name(const TreeFile& t, uint32_t object) {
   return object < t.objects.size() ? "\"" + t.objects[object].name + "\""
                                    : "object " + std::to_string(object);

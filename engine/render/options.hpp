@@ -9,18 +9,18 @@ namespace raystep {
 
 struct RenderOptions {
   Stage stage = Stage::shadows;
-  int depth = 5;          // recursion depth: a ray of generation `depth` returns Ia (SPEC 2)
+  int depth = 5;  // recursion depth: a ray of generation `depth` returns Ia (SPEC 2)
   // Adaptive depth control (Hall and Greenberg 1983; POV-Ray's adc_bailout): a ray whose
   // weight -- the product of the Kr, Kt and attenuations on its way from the eye -- is below
   // this is not traced either, and returns Ia as at the depth limit. 0 turns it off.
   double min_weight = 1.0 / 255.0;
   TransparencyModel transparency = TransparencyModel::refraction;
-  bool shadows = true;    // shadow feelers (from stage shadows on)
-  bool antialias = false; // four rays per pixel at (i +- 0.25, j +- 0.25)
+  bool shadows = true;     // shadow feelers (from stage shadows on)
+  bool antialias = false;  // four rays per pixel at (i +- 0.25, j +- 0.25)
   TextureFilter texture_filter = TextureFilter::mipmap;
   AccelKind accel = AccelKind::automatic;
   bool sphere_tree_nearest_first = true;  // lesson 7: visit children nearest first (improvement)
-  int threads = 0;        // 0: all cores
+  int threads = 0;                        // 0: all cores
 };
 
 }  // namespace raystep

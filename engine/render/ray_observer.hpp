@@ -19,10 +19,10 @@ struct RayStart {
   RayKind kind = RayKind::primary;
   int parent = -1;  // id of the ray that spawned it; -1 for a primary ray
   int generation = 0;
-  Ray ray;          // world space
-  Frame frame;      // the world-to-ray-frame matrix actually used
-  double t_max = 0; // infinity, or the distance to the light for a shadow feeler
-  Vec2 pixel{0.0};  // the image point (sub-pixel with --aa) a primary ray goes through
+  Ray ray;           // world space
+  Frame frame;       // the world-to-ray-frame matrix actually used
+  double t_max = 0;  // infinity, or the distance to the light for a shadow feeler
+  Vec2 pixel{0.0};   // the image point (sub-pixel with --aa) a primary ray goes through
   // What its colour counts for in the pixel: the product of the Kr or Kt and the attenuations
   // on its way from the eye (1 for a primary ray; a feeler has its surface ray's).
   double weight = 1.0;
@@ -42,13 +42,13 @@ struct SurfaceRecord {
   double t = 0;
   Vec3 point{0.0};
   uint32_t triangle = 0, object = 0, material = 0;
-  double u = 0, v = 0;                // barycentric
-  Vec3 geometric_normal{0.0};         // unit, outward (from the winding)
-  Vec3 shading_normal{0.0};           // unit, turned towards the incoming ray
-  bool front_face = true;             // the ray came from the outward side
+  double u = 0, v = 0;         // barycentric
+  Vec3 geometric_normal{0.0};  // unit, outward (from the winding)
+  Vec3 shading_normal{0.0};    // unit, turned towards the incoming ray
+  bool front_face = true;      // the ray came from the outward side
   Vec2 uv{0.0};
-  std::optional<std::pair<int, int>> texel;  // nearest texel, when textured
-  Color color{0.0};                   // C: the material colour or the texel
+  std::optional<std::pair<int, int>> texel;         // nearest texel, when textured
+  Color color{0.0};                                 // C: the material colour or the texel
   double index_incident = 1.0, index_beyond = 1.0;  // media on either side
   // Every face crossed at this point, nearest first: the one above, and the faces of objects
   // that touch it there, which make one interface with it.
@@ -64,14 +64,14 @@ struct SecondaryRecord {
 
 struct LightRecord {
   int light = 0;
-  int feeler = -1;           // ray id of the shadow feeler, -1 when shadows are off
-  Vec3 direction{0.0};       // unit, world, towards the light
+  int feeler = -1;      // ray id of the shadow feeler, -1 when shadows are off
+  Vec3 direction{0.0};  // unit, world, towards the light
   double distance = 0;
-  double spot = 1;           // the cone factor
-  Color transmittance{1.0};  // what the feeler let through (1: unshadowed)
+  double spot = 1;                 // the cone factor
+  Color transmittance{1.0};        // what the feeler let through (1: unshadowed)
   std::vector<uint32_t> blockers;  // triangles that the feeler crossed, nearest first
   std::vector<double> absorption;  // per blocker: exp(-delta d) of the path inside ending there
-  Color arriving{0.0};       // Ij: intensity x spot x transmittance
+  Color arriving{0.0};             // Ij: intensity x spot x transmittance
   double n_dot_l = 0, cos_alpha = 0;
   Color diffuse{0.0}, specular{0.0};
 };

@@ -61,12 +61,12 @@ class Tracer {
     RayKind kind = RayKind::primary;
     int parent = -1;
     int generation = 0;
-    Frame frame;           // world -> this ray's frame
-    MediumStack media;     // what it travels through
-    double distance = 0;   // how far its ancestors travelled (for the texture footprint)
-    double weight = 1.0;   // Kr, Kt and attenuations from the eye: what its colour counts for
-    double wavelength = 0.0;        // nm, after a dispersive refraction; 0: white light
-    Color spectral_weight{1.0};     // that wavelength's share of each channel
+    Frame frame;                 // world -> this ray's frame
+    MediumStack media;           // what it travels through
+    double distance = 0;         // how far its ancestors travelled (for the texture footprint)
+    double weight = 1.0;         // Kr, Kt and attenuations from the eye: what its colour counts for
+    double wavelength = 0.0;     // nm, after a dispersive refraction; 0: white light
+    Color spectral_weight{1.0};  // that wavelength's share of each channel
     Vec2 pixel{0.0};
   };
   struct Context {
@@ -76,9 +76,9 @@ class Tracer {
 
   Color trace(const RayState& ray, Context& ctx) const;
   Color local_lighting(const RayState& ray, const Vec3& hit_in_frame, const Vec3& lifted_in_frame,
-                       const Vec3& normal_in_frame,
-                       const Vec3& geometric_in_frame, const Vec3& world_point, const Material& m,
-                       const Color& c, int id, Context& ctx) const;
+                       const Vec3& normal_in_frame, const Vec3& geometric_in_frame,
+                       const Vec3& world_point, const Material& m, const Color& c, int id,
+                       Context& ctx) const;
   // The feeler from a lit point of `from` to a light; fills rec's feeler, blockers, absorption.
   Color shadow_transmittance(const Frame& feeler, double distance, const RayState& from, int parent,
                              LightRecord& rec, Context& ctx) const;

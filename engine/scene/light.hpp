@@ -10,6 +10,19 @@ enum class LightType {
   spot_falloff,  // the same cone, full on the axis, falling linearly in angle to 0 at the edge
 };
 
+// The type as the scene file and the ray tree spell it ("omni", "spot", "spot_falloff").
+inline const char* light_type_name(LightType t) {
+  switch (t) {
+    case LightType::omni:
+      return "omni";
+    case LightType::spot:
+      return "spot";
+    case LightType::spot_falloff:
+      return "spot_falloff";
+  }
+  return "";
+}
+
 struct Light {
   LightType type = LightType::omni;
   Vec3 position{0.0};

@@ -521,18 +521,6 @@ ordered write_transform(const Transform& steps) {
   return t;
 }
 
-const char* light_type_name(LightType t) {
-  switch (t) {
-    case LightType::omni:
-      return "omni";
-    case LightType::spot:
-      return "spot";
-    case LightType::spot_falloff:
-      return "spot_falloff";
-  }
-  return "";
-}
-
 }  // namespace
 
 std::string scene_description_to_json(const SceneDescription& s) {

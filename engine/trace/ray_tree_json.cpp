@@ -18,18 +18,6 @@ json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 json vec(const Vec2& v) { return json::array({v.x, v.y}); }
 json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
 
-const char* light_type(LightType t) {
-  switch (t) {
-    case LightType::omni:
-      return "omni";
-    case LightType::spot:
-      return "spot";
-    case LightType::spot_falloff:
-      return "spot_falloff";
-  }
-  return "";
-}
-
 json frame_rows(const Frame& f) {
   json rows = json::array();
   for (int r = 0; r < 3; ++r) rows.push_back({f.at(r, 0), f.at(r, 1), f.at(r, 2), f.at(r, 3)});
@@ -159,7 +147,7 @@ json header_json(const Scene& scene, const Accelerator& accel, const TraceHeader
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
     lights.push_back({{"index", i},
-                      {"type", light_type(l.type)},
+                      {"type", light_type_name(l.type)},
                       {"position", vec(l.position)},
                       {"direction", vec(l.direction)},
                       {"cone", l.cone},

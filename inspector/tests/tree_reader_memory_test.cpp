@@ -27,7 +27,9 @@ size_t peak_bytes() {
 bool reset_peak() { return static_cast<bool>(std::ofstream("/proc/self/clear_refs") << "5"); }
 
 std::string traced_region(const std::string& name, const std::string& region) {
-  const std::string path = test::output_dir("tree_reader_memory") + "/" + name;
+  // A folder per file: output_dir empties its folder, and ctest runs the tests of this file in
+  // parallel processes, each of which calls this.
+  const std::string path = test::output_dir("tree_reader_memory_" + name) + "/" + name;
   const auto r = test::run_command(test::bin_path("raystep") + " trace " +
                                    test::source_path("scenes/showcase.json") + " --region " +
                                    region + " -o " + path);

@@ -80,7 +80,9 @@ TEST(hostile_json, an_unknown_field_with_a_huge_name_warns_in_one_short_line) {
 class hostile_trees : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = test::output_dir("hostile_trees");
+    // A folder per test: output_dir empties its folder, and ctest runs these tests in parallel.
+    dir = test::output_dir(std::string("hostile_trees_") +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
     good = dir + "/good.json";
     const auto r = test::run_command(test::bin_path("raystep") + " trace " +
                                      test::source_path("lessons/01-primary-rays/scene.json") +
