@@ -105,7 +105,10 @@ raystep::Scene read_scene(ByteReader& in) {
     scene.vertices.push_back({read_corner(in, encoding)});
     scene.triangles.push_back(t);
   }
-  scene.objects.push_back({"fuzz", 1.0, 0.0, 0, static_cast<uint32_t>(scene.triangles.size())});
+  Object all;  // one object holding every triangle; its fields by name, as Object grows
+  all.name = "fuzz";
+  all.triangle_count = static_cast<uint32_t>(scene.triangles.size());
+  scene.objects.push_back(all);
   return scene;
 }
 
