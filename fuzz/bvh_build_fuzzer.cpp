@@ -105,7 +105,7 @@ raystep::Scene read_scene(ByteReader& in) {
     scene.vertices.push_back({read_corner(in, encoding)});
     scene.triangles.push_back(t);
   }
-  Object all;  // one object holding every triangle; its fields by name, as Object grows
+  raystep::Object all;  // one object holding every triangle; its fields by name, as Object grows
   all.name = "fuzz";
   all.triangle_count = static_cast<uint32_t>(scene.triangles.size());
   scene.objects.push_back(all);
