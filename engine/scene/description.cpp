@@ -15,12 +15,24 @@ Camera make_camera(const CameraDescription& d) {
   constexpr double deg = 3.14159265358979323846 / 180.0;
   for (const CameraMove& m : d.moves) {
     switch (m.kind) {
-      case CameraMove::Kind::turn_right: c.turn_right(m.amount * deg); break;
-      case CameraMove::Kind::turn_up: c.turn_up(m.amount * deg); break;
-      case CameraMove::Kind::roll: c.roll(m.amount * deg); break;
-      case CameraMove::Kind::move_right: c.move(m.amount, 0, 0); break;
-      case CameraMove::Kind::move_up: c.move(0, m.amount, 0); break;
-      case CameraMove::Kind::move_forward: c.move(0, 0, m.amount); break;
+      case CameraMove::Kind::turn_right:
+        c.turn_right(m.amount * deg);
+        break;
+      case CameraMove::Kind::turn_up:
+        c.turn_up(m.amount * deg);
+        break;
+      case CameraMove::Kind::roll:
+        c.roll(m.amount * deg);
+        break;
+      case CameraMove::Kind::move_right:
+        c.move(m.amount, 0, 0);
+        break;
+      case CameraMove::Kind::move_up:
+        c.move(0, m.amount, 0);
+        break;
+      case CameraMove::Kind::move_forward:
+        c.move(0, 0, m.amount);
+        break;
     }
   }
   return c;

@@ -20,7 +20,7 @@ namespace raystep {
 struct TransformStep {
   enum class Kind { scale, rotate_x, rotate_y, rotate_z, translate };
   Kind kind = Kind::translate;
-  Vec3 value{0.0};  // scale factors or translation
+  Vec3 value{0.0};       // scale factors or translation
   double degrees = 0.0;  // for rotations (scene files use degrees; the engine radians)
 };
 using Transform = std::vector<TransformStep>;
@@ -37,8 +37,8 @@ struct BoxShape {
 struct PlaneShape {  // a square in the XZ plane at height y, facing +Y
   Vec3 center{0.0};
   double size = 10.0;
-  int divisions = 1;                     // cells per side
-  std::string checker_material;          // when set, cells alternate with this material
+  int divisions = 1;             // cells per side
+  std::string checker_material;  // when set, cells alternate with this material
 };
 struct CylinderShape {  // axis along +Y from base centre
   Vec3 base{0.0};
@@ -71,7 +71,7 @@ struct DispersionDescription {
 struct ObjectDescription {
   std::string name;
   std::variant<MeshFile, Shape, InlineMesh> geometry;
-  std::string material;  // name in SceneDescription::materials
+  std::string material;        // name in SceneDescription::materials
   std::optional<bool> smooth;  // overrides the material's smooth flag for this object
   Transform transform;
   double refraction_index = 1.0;
