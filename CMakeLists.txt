@@ -14,12 +14,19 @@ endif()
 # Everything the project builds lands in build/bin so scripts and tests find it in one place.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(RAYSTEP_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Tests and benchmarks are for raystep's own developers: a project that adds raystep as a
+# subdirectory (or through FetchContent) does not build them unless it asks.
+option(RAYSTEP_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(RAYSTEP_BUILD_INSPECTOR "Build raystep-inspect (needs VTK 9)" ON)
 option(RAYSTEP_WITH_EMBREE "Build the Embree accelerator when Embree 3 is found" ON)
 option(RAYSTEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAYSTEP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
-option(RAYSTEP_BUILD_BENCH "Build the benchmarks (bench/)" ON)
+option(RAYSTEP_BUILD_BENCH "Build the benchmarks (bench/)" ${PROJECT_IS_TOP_LEVEL})
+# install() rules and find_package(raystep) support (docs/library.md).
+option(RAYSTEP_INSTALL "Generate the install rules" ${PROJECT_IS_TOP_LEVEL})
+
+# CMAKE_INSTALL_BINDIR, _LIBDIR, _INCLUDEDIR: the engine's install include directory needs them.
+include(GNUInstallDirs)
 
 if(RAYSTEP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -47,4 +54,7 @@ if(RAYSTEP_BUILD_BENCH)
 endif()
 if(RAYSTEP_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(RAYSTEP_INSTALL)
+  include(cmake/install.cmake)
 endif()

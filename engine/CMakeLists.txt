@@ -25,7 +25,13 @@ endif()
 
 add_library(raystep_engine STATIC ${sources})
 add_library(raystep::engine ALIAS raystep_engine)
-target_include_directories(raystep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Built, the headers are in engine/; installed, under include/raystep/ (docs/library.md): either
+# way they are included as "core/color.hpp", "scene/scene.hpp", ...
+target_include_directories(raystep_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/raystep>)
+# The headers are C++20: a program built against the installed library needs it too.
+target_compile_features(raystep_engine PUBLIC cxx_std_20)
+set_target_properties(raystep_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(raystep_engine
   PUBLIC glm::glm
   PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json assimp::assimp TBB::tbb)
@@ -34,3 +40,5 @@ if(embree_found)
   target_compile_definitions(raystep_engine PRIVATE RAYSTEP_HAVE_EMBREE=1)
 endif()
 message(STATUS "raystep: Embree accelerator ${embree_found}")
+# The install rules (cmake/install.cmake) install the Embree header and ask for Embree only then.
+set(RAYSTEP_ENGINE_HAS_EMBREE ${embree_found} PARENT_SCOPE)

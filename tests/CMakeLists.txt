@@ -36,3 +36,20 @@ foreach(n 01 02 03 04 05 06 07)
                    --out ${CMAKE_BINARY_DIR}/test-output/lesson-${n}-yours)
   set_tests_properties(lesson_${n}_yours PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK lesson_build TIMEOUT 300)
 endforeach()
+
+# The engine as an installed library (docs/library.md): scripts/test-install.sh installs this build
+# into test-output/install-consumer/prefix and builds and runs examples/consumer against it, with
+# this build's generator and compiler (and, under the sanitizers, their flags, which the installed
+# static library needs at link time).
+if(RAYSTEP_INSTALL)
+  set(consumer_args -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+  if(RAYSTEP_SANITIZE)
+    list(APPEND consumer_args -DCMAKE_CXX_FLAGS=-fsanitize=address,undefined
+         -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined)
+  endif()
+  add_test(NAME install_consumer
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/test-install.sh --build-dir ${CMAKE_BINARY_DIR}
+                   --out ${CMAKE_BINARY_DIR}/test-output/install-consumer -- ${consumer_args})
+  # It compiles (two cores) and installs from this build folder, which scripts/lesson.sh rebuilds.
+  set_tests_properties(install_consumer PROPERTIES RESOURCE_LOCK lesson_build TIMEOUT 600)
+endif()

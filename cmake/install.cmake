@@ -1,0 +1,52 @@
+# Install rules (docs/library.md): the programs, the engine as a static library with its headers,
+# and a CMake package so that another project can write find_package(raystep 0.1) and link
+# raystep::engine. Included from the top-level CMakeLists.txt after every target is defined.
+include(CMakePackageConfigHelpers)
+
+set(RAYSTEP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/raystep
+    CACHE STRING "Where raystepConfig.cmake is installed, relative to the prefix")
+
+# The programs people run. raystep-bench is not installed: it measures the engine from a source
+# tree and writes its results into bench/results there (bench/README.md).
+set(programs raystep raystep-student)
+foreach(program raystep-inspect raystep-pov-export)
+  if(TARGET ${program})
+    list(APPEND programs ${program})
+  endif()
+endforeach()
+install(TARGETS ${programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
+
+# The engine. Its INSTALL_INTERFACE include directory is include/raystep (engine/CMakeLists.txt),
+# so the headers keep including each other as "core/color.hpp".
+install(TARGETS raystep_engine EXPORT raystepTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development)
+
+# Every engine header but two:
+# - scene/json_reader.hpp includes <nlohmann/json.hpp>: it is the scene reader's and the ray-tree
+#   reader's helper, not part of the library's interface, and leaving it out keeps nlohmann_json
+#   out of the installed headers (the library still links it; the config finds it).
+# - accel/embree_accelerator.hpp when the library was built without Embree: nothing defines it.
+set(header_excludes PATTERN json_reader.hpp EXCLUDE)
+if(NOT RAYSTEP_ENGINE_HAS_EMBREE)
+  list(APPEND header_excludes PATTERN embree_accelerator.hpp EXCLUDE)
+endif()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raystep
+        COMPONENT Development FILES_MATCHING PATTERN "*.hpp" ${header_excludes})
+
+install(EXPORT raystepTargets NAMESPACE raystep:: DESTINATION ${RAYSTEP_INSTALL_CMAKEDIR}
+        COMPONENT Development)
+
+# raystepConfig.cmake finds the libraries a static raystep_engine needs at link time; the @...@
+# values record how this build was made.
+set(RAYSTEP_CONFIG_HAS_EMBREE ${RAYSTEP_ENGINE_HAS_EMBREE})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/raystepConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/cmake/raystepConfig.cmake
+                              INSTALL_DESTINATION ${RAYSTEP_INSTALL_CMAKEDIR})
+# 0.x: a minor release may change the interface (as in semantic versioning before 1.0), so
+# find_package(raystep 0.1) accepts 0.1.0, 0.1.1, ... and refuses 0.2. From 1.0 on this becomes
+# SameMajorVersion.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cmake/raystepConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cmake/raystepConfig.cmake
+              ${PROJECT_BINARY_DIR}/cmake/raystepConfigVersion.cmake
+        DESTINATION ${RAYSTEP_INSTALL_CMAKEDIR} COMPONENT Development)
