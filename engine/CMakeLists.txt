@@ -11,6 +11,9 @@ foreach(folder ${folders})
   file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   list(APPEND sources ${folder_sources})
 endforeach()
+# `--version` prints the project VERSION (core/version.cpp); only that file is given it.
+set_source_files_properties(core/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RAYSTEP_VERSION=\"${PROJECT_VERSION}\"")
 
 set(embree_found OFF)
 if(RAYSTEP_WITH_EMBREE)
