@@ -13,6 +13,7 @@
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
 #include "trace/ray_tree_json.hpp"
+#include "trace/scene_reference.hpp"
 
 namespace raystep::cli {
 
@@ -90,7 +91,9 @@ int run_trace(const TraceArgs& a) {
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
   const Tracer tracer(scene, *accel, options, textures);
-  TraceHeader header{a.common.scene_path, options, accel->name(), a.command_line};
+  // The scene as seen from the tree's folder, so that the inspector finds it from anywhere.
+  TraceHeader header{scene_path_for_tree(a.common.scene_path, a.output), options, accel->name(),
+                     a.command_line};
   RayTreeWriter writer(a.output, scene, *accel, header);
   RayCounts counts;
   std::pair<int, int> current{-1, -1};

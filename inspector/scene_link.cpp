@@ -10,6 +10,7 @@
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
 #include "shading/texture.hpp"
+#include "trace/scene_reference.hpp"
 
 namespace raystep::inspect {
 
@@ -23,19 +24,17 @@ std::string find_scene(const TreeFile& tree, const std::string& override_path) {
     }
     return override_path;
   }
-  const fs::path named(tree.scene);
-  if (named.empty())
+  if (tree.scene.empty())
     throw InputError(tree.path, "/scene", "the scene file the tree was traced in", "\"\"");
-  if (fs::is_regular_file(named)) return named.string();
-  if (named.is_relative()) {
-    const fs::path beside = fs::path(tree.path).parent_path() / named;
-    if (fs::is_regular_file(beside)) return beside.string();
-  }
-  throw InputError(
-      tree.path, "/scene",
-      "a scene file that exists (relative to the current folder, where `raystep trace` ran, or "
-      "to the tree's folder; give it with --scene)",
-      "\"" + tree.scene + "\", which is not there");
+  // Relative to the tree's folder, as `raystep trace` records it; trees written before it did
+  // recorded the path as typed, relative to the folder raystep ran in.
+  const std::string beside_tree = scene_path_from_tree(tree.scene, tree.path);
+  if (fs::is_regular_file(beside_tree)) return beside_tree;
+  if (fs::is_regular_file(tree.scene)) return tree.scene;
+  throw InputError(tree.path, "/scene",
+                   "a scene file that exists (relative to the tree's folder, or absolute; give it "
+                   "with --scene)",
+                   "\"" + tree.scene + "\", which is not there");
 }
 
 namespace {

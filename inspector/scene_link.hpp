@@ -18,7 +18,8 @@ class TextureSampler;
 namespace raystep::inspect {
 
 // Where the scene is: `override_path` (--scene) when given; else the tree's "scene", relative to
-// the current folder (where `raystep trace` ran) or, failing that, to the tree file's folder.
+// the tree file's folder (trace/scene_reference.hpp) or, for trees written before raystep
+// recorded it so, to the current folder.
 // Throws InputError naming /scene (or --scene) when there is no such file.
 std::string find_scene(const TreeFile& tree, const std::string& override_path);
 
