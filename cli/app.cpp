@@ -9,11 +9,13 @@
 #include <iostream>
 #include <new>
 
+#include "command_line_errors.hpp"
 #include "commands.hpp"
 #include "common_options.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/temp_file.hpp"
+#include "core/version.hpp"
 
 namespace raystep::cli {
 
@@ -89,6 +91,12 @@ int run_app(int argc, char** argv, const std::string& name, const std::string& d
   std::set_new_handler(on_out_of_memory);
   CLI::App app{description};
   app.require_subcommand(1);
+  app.set_version_flag(
+      "--version",
+      [name] {
+        return version_text(name, {{"CLI11", CLI11_VERSION}});
+      },
+      "Print the version of raystep and of the libraries it uses, and exit");
   std::map<std::string, std::function<int()>> runners;
   std::vector<std::string> words(argv + 1, argv + argc);
   std::string command_line = name;
@@ -98,9 +106,11 @@ int run_app(int argc, char** argv, const std::string& name, const std::string& d
   if (extension.extend) extension.extend(app, runners);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    std::cerr << "error: " << command_line_error(e, app, name) << "\n";
+    return kExitBadInput;
   }
   try {
     if (extension.before_run) extension.before_run();
