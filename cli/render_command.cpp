@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -18,6 +19,8 @@ struct RenderArgs {
   CommonOptions common;
   std::string output;
   std::string save_scene;
+  std::string output_transform = "srgb";
+  int bit_depth = 0;  // 0: the format's usual depth
   bool quiet = false;
   std::string program;             // raystep or raystep-student, for the replay command
   std::vector<std::string> words;  // the command line after the program, for the replay command
@@ -62,6 +65,20 @@ void check_outputs(const RenderArgs& a, const SceneDescription& description) {
   check_output_target("--save-scene", a.save_scene, others);
 }
 
+// How -o is written (docs/images.md), checked before any work: a bit depth the format cannot
+// hold fails here, not after the render.
+ImageEncoding image_encoding(const RenderArgs& a) {
+  ImageEncoding encoding;
+  encoding.transfer = a.output_transform == "linear" ? Transfer::linear : Transfer::srgb;
+  encoding.bits = a.bit_depth;
+  const std::vector<int> depths = bit_depths(a.output);
+  if (a.bit_depth != 0 && std::find(depths.begin(), depths.end(), a.bit_depth) == depths.end()) {
+    throw InputError("command line", "--bit-depth", bit_depths_words(a.output),
+                     std::to_string(a.bit_depth));
+  }
+  return encoding;
+}
+
 int run_render(const RenderArgs& a) {
   const RenderOptions options = to_render_options(a.common);
   if (!can_write_image(a.output)) {
@@ -69,6 +86,7 @@ int run_render(const RenderArgs& a) {
                      "an image file name whose extension OpenImageIO can write",
                      "\"" + a.output + "\"");
   }
+  const ImageEncoding encoding = image_encoding(a);
   SceneDescription description = load_and_move(a.common);
   check_outputs(a, description);
   if (!a.save_scene.empty()) save_scene_description(a.save_scene, description);
@@ -90,7 +108,7 @@ int run_render(const RenderArgs& a) {
     return kExitInterrupted;
   }
   try {
-    write_image(a.output, image);
+    write_image(a.output, image, encoding);
   } catch (const InputError&) {
     // Ctrl-C while writing removes the temporary file under the writer's feet.
     if (interrupted()) {
@@ -127,6 +145,16 @@ std::function<int()> add_render_command(CLI::App& app, const std::string& progra
   cmd->add_option("-o,--output", args->output,
                   "Image file; its extension picks the format (png, exr, tif, jpg, ...)")
       ->required();
+  cmd->add_option("--output-transform", args->output_transform,
+                  "How 8- and 16-bit files hold the light: srgb (the sRGB curve, as every screen "
+                  "expects) or linear (the values as computed, as the original did); float "
+                  "formats (exr, hdr, pfm) always hold the light itself")
+      ->check(CLI::IsMember({"srgb", "linear"}))
+      ->default_str("srgb");
+  cmd->add_option("--bit-depth", args->bit_depth,
+                  "Bits per channel: 8 or 16 for png, 8, 16 or 32 (floats) for tif, 32 or 16 "
+                  "(half floats) for exr; default: 8, 16 for tif, 32 for float formats")
+      ->check(CLI::IsMember({8, 16, 32}));
   cmd->add_option("--save-scene", args->save_scene, "Also save the scene, moves applied, as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar or summary");
   return [args] { return run_render(*args); };

@@ -42,6 +42,7 @@
 
 #include "compare_layer.hpp"
 #include "core/error.hpp"
+#include "core/transfer_curve.hpp"
 #include "core/temp_file.hpp"
 #include "layers.hpp"
 #include "scene_link.hpp"
@@ -591,8 +592,9 @@ struct InspectorWindow::Impl {
       for (int x = 0; x < w; ++x) {
         const Color c = image.at(x, y);
         auto* px = static_cast<unsigned char*>(image_data->GetScalarPointer(x, h - 1 - y, 0));
+        // The image is light; the screen wants sRGB codes, as an image file holds them.
         for (int k = 0; k < 3; ++k)
-          px[k] = static_cast<unsigned char>(std::lround(std::clamp(c[k], 0.0, 1.0) * 255.0));
+          px[k] = static_cast<unsigned char>(std::lround(srgb_encode(c[k]) * 255.0));
       }
     }
     return image_data;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/interrupt.hpp"
+#include "core/pfm.hpp"
 #include "core/temp_file.hpp"
 
 namespace raystep {
@@ -40,34 +42,90 @@ void Image::set(int x, int y, const Color& c) {
 
 namespace {
 
-// Formats that hold real numbers keep the exact float values; the others get 8 or 16 bits.
-OIIO::TypeDesc storage_type(const std::string& path) {
+std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  if (ext == ".exr" || ext == ".hdr" || ext == ".pfm") return OIIO::TypeDesc::FLOAT;
-  if (ext == ".tif" || ext == ".tiff") return OIIO::TypeDesc::UINT16;
-  return OIIO::TypeDesc::UINT8;
+  return ext;
+}
+
+// The type each channel is stored as: floats for light, otherwise 8 or 16-bit codes.
+OIIO::TypeDesc storage_type(const std::string& path, int bits) {
+  if (holds_light(path, bits)) return bits == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
+  return bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
 }
 
 }  // namespace
 
+std::vector<int> bit_depths(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".exr") return {32, 16};
+  if (ext == ".hdr" || ext == ".pfm") return {32};
+  if (ext == ".tif" || ext == ".tiff") return {16, 8, 32};
+  if (ext == ".png" || ext == ".ppm" || ext == ".pgm" || ext == ".pnm") return {8, 16};
+  return {8};
+}
+
+std::string bit_depths_words(const std::string& path) {
+  const std::vector<int> depths = bit_depths(path);
+  std::string out;
+  for (size_t i = 0; i < depths.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == depths.size() ? " or " : ", ") + std::to_string(depths[i]);
+  return out + " bits per channel for a " + lower_extension(path) + " file";
+}
+
+bool holds_light(const std::string& path, int bits) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".exr" || ext == ".hdr" || ext == ".pfm") return true;
+  return bits == 32;  // a 32-bit TIFF holds floats
+}
+
 bool can_write_image(const std::string& path) {
+  if (lower_extension(path) == ".pfm") return true;
   auto out = OIIO::ImageOutput::create(path);
   return out != nullptr;
 }
 
-void write_image(const std::string& path, const Image& image) {
+void write_image(const std::string& path, const Image& image, const ImageEncoding& encoding) {
+  const std::vector<int> depths = bit_depths(path);
+  const int bits = encoding.bits == 0 ? depths.front() : encoding.bits;
+  if (std::find(depths.begin(), depths.end(), bits) == depths.end()) {
+    throw InputError(path, "", bit_depths_words(path), std::to_string(bits));
+  }
+  const bool light = holds_light(path, bits);
+  if (lower_extension(path) == ".pfm") {
+    TempFile temp(path);
+    write_pfm(temp.path(), image, path);
+    temp.commit();
+    return;
+  }
   auto out = OIIO::ImageOutput::create(path);
   if (!out) {
     throw InputError(path, "", "an image file name with an extension OpenImageIO can write",
                      "'" + fs::path(path).extension().string() + "'");
   }
   TempFile temp(path);
-  OIIO::ImageSpec spec(image.width(), image.height(), 3, storage_type(path));
+  OIIO::ImageSpec spec(image.width(), image.height(), 3, storage_type(path, bits));
+  // Integer codes: clamped, encoded by the curve, rounded to the nearest code by OpenImageIO.
+  // The tag tells every reader (and read_image) which curve to undo.
+  std::vector<float> encoded;
+  const float* pixels = image.data().data();
+  if (!light) {
+    encoded = image.data();
+    const bool srgb = encoding.transfer == Transfer::srgb;
+    for (float& v : encoded) {
+      const double clamped = std::clamp(static_cast<double>(v), 0.0, 1.0);
+      v = static_cast<float>(srgb ? srgb_encode(clamped) : clamped);
+    }
+    pixels = encoded.data();
+    spec.attribute("oiio:ColorSpace", srgb ? "sRGB" : "linear");
+    if (!srgb) spec.attribute("oiio:Gamma", 1.0f);
+  } else {
+    spec.attribute("oiio:ColorSpace", "linear");
+  }
   if (!out->open(temp.path(), spec)) {
     throw InputError(path, "", "a writable image file", out->geterror());
   }
-  const bool written = out->write_image(OIIO::TypeDesc::FLOAT, image.data().data());
+  const bool written = out->write_image(OIIO::TypeDesc::FLOAT, pixels);
   const bool closed = out->close();
   if (!written || !closed) {
     throw InputError(path, "", "the image to be written completely", out->geterror());
@@ -132,7 +190,45 @@ std::string reader_error(std::string message, const InputFile& file) {
 
 }  // namespace
 
-Image read_image(const std::string& path, int max_side, int64_t max_bytes) {
+namespace {
+
+// The curve a file's codes were encoded with, from OpenImageIO's reading of its tag.
+// OpenImageIO calls a tagless PNG "sRGB", and an 8-bit PPM "Rec709" (its primaries); 8-bit
+// files without a tag (TIFF, BMP, Targa) are sRGB in practice too: that is what screens show.
+// Floating-point formats hold light unless they say otherwise.
+struct FileCurve {
+  enum Kind { none, srgb, power } kind;
+  double exponent = 1.0;  // for `power`: light = code^exponent
+};
+
+FileCurve file_curve(const OIIO::ImageSpec& spec) {
+  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+  const float gamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
+  const bool floats = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
+                      spec.format.basetype == OIIO::TypeDesc::HALF ||
+                      spec.format.basetype == OIIO::TypeDesc::DOUBLE;
+  auto is = [&](const char* name) { return OIIO::Strutil::iequals(space, name); };
+  if (is("linear") || is("scene_linear") || is("lin_srgb")) return {FileCurve::none};
+  if (is("sRGB")) return {FileCurve::srgb};
+  if (gamma > 0.0f && (is("GammaCorrected") || OIIO::Strutil::istarts_with(space, "Gamma")))
+    return gamma == 1.0f ? FileCurve{FileCurve::none} : FileCurve{FileCurve::power, gamma};
+  return floats ? FileCurve{FileCurve::none} : FileCurve{FileCurve::srgb};
+}
+
+void decode_to_light(std::vector<float>& rgb, const FileCurve& curve) {
+  if (curve.kind == FileCurve::none) return;
+  // A byte has 256 codes and a 16-bit channel 65536: a table per code would be exact, but the
+  // decode of one image is cheap enough to compute per value.
+  for (float& v : rgb) {
+    v = static_cast<float>(curve.kind == FileCurve::srgb
+                               ? srgb_decode(v)
+                               : std::pow(std::clamp(double(v), 0.0, 1.0), curve.exponent));
+  }
+}
+
+}  // namespace
+
+Image read_image(const std::string& path, int max_side, int64_t max_bytes, PixelValues values) {
   // A file holds its pixels at worst uncompressed, and headers besides.
   const InputFile file(path, "an image file", max_bytes + std::min(max_bytes, int64_t{64} << 20));
   const std::string head = file.head(16);
@@ -192,6 +288,7 @@ Image read_image(const std::string& path, int max_side, int64_t max_bytes) {
     auto& rgb = image.data();
     for (size_t i = 0; i < rgb.size(); i += 3) rgb[i + 1] = rgb[i + 2] = rgb[i];
   }
+  if (values == PixelValues::light) decode_to_light(image.data(), file_curve(spec));
   return image;
 }
 

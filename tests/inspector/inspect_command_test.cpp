@@ -132,7 +132,7 @@ TEST(InspectCommand, ScreenshotIsNotBlankAndHoldsEveryRayKindsColour) {
                   sh_quote(shot));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Screen screen = parse_screen(r.output);
-  const Image image = read_image(shot);
+  const Image image = read_image_codes(shot);
   ASSERT_EQ(image.width(), 960);
   ASSERT_EQ(image.height(), 640);
 
@@ -176,7 +176,7 @@ TEST(InspectCommand, DefaultScreenshotIsNotBlank) {
   const std::string shot = k.dir + "/default.png";
   const auto r = inspect_run(sh_quote(k.tree) + " --size 800x500 --screenshot " + sh_quote(shot));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const Image image = read_image(shot);
+  const Image image = read_image_codes(shot);
   ASSERT_EQ(image.width(), 800);
   std::set<std::array<int, 3>> colours;
   for (int y = 0; y < image.height(); y += 2)

@@ -114,7 +114,7 @@ TEST(InspectCompareCommand, ScreenshotHoldsTheComparisonColourAlongTheSecondTree
 
   const std::vector<Dash> dashes = compare_segments(r.output);
   ASSERT_EQ(dashes.size(), 11u) << r.output;  // every ray of the second tree
-  const Image image = read_image(shot);
+  const Image image = read_image_codes(shot);
   ASSERT_EQ(image.width(), 960);
   EXPECT_GE(pixels_of(image, kCompareColor), 30) << "too little orange in " << shot;
   // And the orange is where the second tree's rays are projected.
@@ -142,7 +142,7 @@ TEST(InspectCompareCommand, ScreenshotHoldsTheComparisonColourAlongTheSecondTree
                              " --compare " + shell_quote(t.yours) + kRaysOnly +
                              "--press 0 --screenshot " + shell_quote(hidden));
   ASSERT_EQ(h.exit_code, 0) << h.output;
-  EXPECT_EQ(pixels_of(read_image(hidden), kCompareColor), 0) << hidden;
+  EXPECT_EQ(pixels_of(read_image_codes(hidden), kCompareColor), 0) << hidden;
 }
 
 std::string write(const std::string& path, const std::string& text) {
