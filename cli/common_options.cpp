@@ -16,8 +16,7 @@ namespace raystep::cli {
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("scene", o.scene_path, "Scene file (JSON, docs/scene-format.md)")->required();
   app.add_option("--stage", o.stage, "Features on, in lesson order")
-      ->check(CLI::IsMember(
-          {"primary", "frames", "reflection", "refraction", "shading", "shadows", "hierarchies"}))
+      ->check(CLI::IsMember(stage_names()))
       ->capture_default_str();
   app.add_option("--width", o.width, "Image width in pixels (default: the scene's)")
       ->check(CLI::Range(1, limits::kMaxImageSide));
@@ -33,50 +32,54 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--transparency", o.transparency,
                  "Transparency model: simple (Kr, Kt of the triangle) or refraction (Fresnel)")
-      ->check(CLI::IsMember({"simple", "refraction"}))
+      ->check(CLI::IsMember(transparency_names()))
       ->capture_default_str();
   app.add_flag("--no-shadows{true},--shadows{false}", o.no_shadows,
                "Shadow feelers off or on (on by default from stage shadows)");
   app.add_flag("--aa", o.aa, "Anti-aliasing: four rays per pixel at (i+-0.25, j+-0.25)");
   app.add_option("--threads", o.threads, "Threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
-  app.add_option("--accel", o.accel, "Accelerator: auto, brute, spheres, bvh, embree")
-      ->check(CLI::IsMember({"auto", "brute", "spheres", "bvh", "embree"}))
+  app.add_option("--accel", o.accel, "Accelerator: " + joined(accel_names()))
+      ->check(CLI::IsMember(accel_names()))
       ->capture_default_str();
   app.add_option("--texture-filter", o.texture_filter, "nearest (the original's) or mipmap")
-      ->check(CLI::IsMember({"nearest", "mipmap"}))
+      ->check(CLI::IsMember(texture_filter_names()))
       ->capture_default_str();
   app.add_option("--sphere-order", o.sphere_order,
                  "Sphere tree child order: original (as stored) or nearest-first")
-      ->check(CLI::IsMember({"original", "nearest-first"}))
+      ->check(CLI::IsMember(sphere_order_names()))
       ->capture_default_str();
   app.add_option("--screen-distance", o.screen_distance, "Camera-to-screen distance h")
       ->check(finite_range(1e-9, 1e6));
   add_move_options(app, o.moves);
 }
 
+namespace {
+// The value an option's name means. The parser has checked the name (one_of), but
+// CommonOptions filled in by code could still hold one that no value has.
+template <class T>
+T named(std::optional<T> value, const char* option, const std::string& name,
+        const std::vector<std::string>& names) {
+  if (!value) throw InputError("command line", option, "one of " + joined(names), name);
+  return *value;
+}
+}  // namespace
+
 RenderOptions to_render_options(const CommonOptions& o) {
   RenderOptions r;
-  r.stage = *parse_stage(o.stage);
+  r.stage = named(parse_stage(o.stage), "--stage", o.stage, stage_names());
   r.depth = o.depth;
   r.min_weight = o.min_weight;
-  r.transparency =
-      o.transparency == "simple" ? TransparencyModel::simple : TransparencyModel::refraction;
+  r.transparency = named(parse_transparency(o.transparency), "--transparency", o.transparency,
+                         transparency_names());
   r.shadows = !o.no_shadows;
   r.antialias = o.aa;
   r.threads = o.threads;
-  r.texture_filter = o.texture_filter == "nearest" ? TextureFilter::nearest : TextureFilter::mipmap;
-  r.sphere_tree_nearest_first = o.sphere_order == "nearest-first";
-  if (o.accel == "brute")
-    r.accel = AccelKind::brute;
-  else if (o.accel == "spheres")
-    r.accel = AccelKind::spheres;
-  else if (o.accel == "bvh")
-    r.accel = AccelKind::bvh;
-  else if (o.accel == "embree")
-    r.accel = AccelKind::embree;
-  else
-    r.accel = AccelKind::automatic;
+  r.texture_filter = named(parse_texture_filter(o.texture_filter), "--texture-filter",
+                           o.texture_filter, texture_filter_names());
+  r.sphere_tree_nearest_first = named(parse_sphere_order(o.sphere_order), "--sphere-order",
+                                      o.sphere_order, sphere_order_names());
+  r.accel = named(parse_accel(o.accel), "--accel", o.accel, accel_names());
   return r;
 }
 

@@ -14,17 +14,17 @@ namespace raystep::cli {
 
 struct CommonOptions {
   std::string scene_path;
-  std::string stage = "shadows";
+  std::string stage = stage_name(Stage::shadows);
   int width = 0, height = 0;  // 0: as the scene says
   int depth = 5;
   double min_weight = 1.0 / 255.0;
-  std::string transparency = "refraction";
+  std::string transparency = transparency_name(TransparencyModel::refraction);
   bool no_shadows = false;
   bool aa = false;
   int threads = 0;
-  std::string accel = "auto";
-  std::string texture_filter = "mipmap";
-  std::string sphere_order = "nearest-first";
+  std::string accel = accel_name(AccelKind::automatic);
+  std::string texture_filter = texture_filter_name(TextureFilter::mipmap);
+  std::string sphere_order = sphere_order_name(true);
   double screen_distance = 0;  // 0: as the scene says
   SceneMoves moves;
 };

@@ -279,21 +279,23 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // Beyond Bvh::kExactRange the BVH's float boxes reach to infinity and it may miss a hit
   // (bvh.hpp, "Range"): there it is only asked to answer without fault.
   const bool scene_in_bvh_range = within(scene, raystep::Bvh::kExactRange);
+  const std::string embree_name = raystep::accel_name(raystep::AccelKind::embree);
+  const std::string bvh_name = raystep::accel_name(raystep::AccelKind::bvh);
   for (raystep::RayQuery q : some_rays(scene)) {
     raystep::TraversalCounts counts;
     const std::optional<raystep::Hit> brute_hit = brute.nearest(q, counts);
     const bool embree_may = within_embree_range(q.ray.origin);
     const bool bvh_exact = scene_in_bvh_range && within(q.ray.origin, raystep::Bvh::kExactRange);
     for (const auto& accel : accels) {
-      if (accel->name() == "embree" && !embree_may) continue;
+      if (accel->name() == embree_name && !embree_may) continue;
       const std::optional<raystep::Hit> hit = accel->nearest(q, counts);
-      if (accel->name() == "bvh" && bvh_exact) check_bvh_agrees(scene, q, brute_hit, hit);
+      if (accel->name() == bvh_name && bvh_exact) check_bvh_agrees(scene, q, brute_hit, hit);
     }
     // Shadow feelers: a segment ending at the nearest hit, or a long one past everything.
     q.t_max = brute_hit ? brute_hit->t : 1e30;
     for (const auto& accel : accels) {
-      if (accel->name() == "embree" && !(embree_may && q.t_max <= kEmbreeLargest)) continue;
-      check_all_hits(*accel, q, accel->name() != "embree");
+      if (accel->name() == embree_name && !(embree_may && q.t_max <= kEmbreeLargest)) continue;
+      check_all_hits(*accel, q, accel->name() != embree_name);
     }
   }
   return 0;

@@ -9,22 +9,6 @@
 
 namespace raystep::inspect {
 
-const char* style_name(Style s) {
-  switch (s) {
-    case Style::primary:
-      return "primary";
-    case Style::reflected:
-      return "reflected";
-    case Style::refracted:
-      return "refracted";
-    case Style::shadow:
-      return "shadow";
-    case Style::blocked:
-      return "blocked";
-  }
-  return "";
-}
-
 Style style_of(RayKind k) {
   switch (k) {
     case RayKind::primary:

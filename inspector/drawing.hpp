@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/named_values.hpp"
 #include "scene/scene.hpp"
 #include "tree_model.hpp"
 
@@ -17,7 +18,15 @@ namespace raystep::inspect {
 // `blocked`; past a transparent blocker the light that got through continues as `shadow`.
 enum class Style { primary, reflected, refracted, shadow, blocked };
 constexpr int kStyleCount = 5;
-const char* style_name(Style s);
+// A style is named as its kind of ray; `blocked` is the inspector's own.
+inline constexpr NameTable<Style, kStyleCount> kStyleNames = {{
+    {Style::primary, ray_kind_name(RayKind::primary)},
+    {Style::reflected, ray_kind_name(RayKind::reflected)},
+    {Style::refracted, ray_kind_name(RayKind::refracted)},
+    {Style::shadow, ray_kind_name(RayKind::shadow)},
+    {Style::blocked, "blocked"},
+}};
+constexpr const char* style_name(Style s) { return name_in(kStyleNames, s); }
 Style style_of(RayKind k);
 
 // The colours (linear RGB in [0,1]); rays are drawn unlit, so a screenshot shows them exactly.

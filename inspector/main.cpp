@@ -38,10 +38,10 @@ struct Args {
   std::string trace_pixel;
   std::string screenshot;
   std::string size = "1280x800";
-  std::string view = "fit";
+  std::string view = name_in(kViewPresetNames, ViewPreset::fit);
   std::string export_vtp;
   double opacity = 0.3;
-  std::string spheres = "tested";
+  std::string spheres = name_in(kSphereModeNames, SphereMode::tested);
   int sphere_level = 1;
   std::string image;
   bool no_image = false;
@@ -55,6 +55,13 @@ struct Args {
   std::string compare;
   std::string compare_label = "yours";
 };
+
+// --kind: "all", or one kind of ray.
+std::vector<std::string> kind_choices() {
+  std::vector<std::string> choices = {"all"};
+  for (const auto& name : ray_kind_names()) choices.push_back(name);
+  return choices;
+}
 
 // "A<separator>B", two whole numbers.
 std::pair<int64_t, int64_t> parse_pair(const std::string& option, const std::string& text,
@@ -110,20 +117,13 @@ int run(const Args& a) {
   }
   o.width = static_cast<int>(w);
   o.height = static_cast<int>(h);
-  o.view = a.view == "camera" ? ViewPreset::camera
-           : a.view == "top"  ? ViewPreset::top
-           : a.view == "side" ? ViewPreset::side
-                              : ViewPreset::fit;
+  o.view = *value_in(kViewPresetNames, a.view);  // CLI::IsMember has checked the names
   o.opacity = a.opacity;
-  o.spheres = a.spheres == "all"    ? SphereMode::all
-              : a.spheres == "none" ? SphereMode::none
-                                    : SphereMode::tested;
+  o.spheres = *value_in(kSphereModeNames, a.spheres);
   o.sphere_level = a.sphere_level;
   o.filter.generation = a.generation;
-  const char* kinds[] = {"primary", "reflected", "refracted", "shadow"};
-  for (int k = 0; k < 4; ++k) {
-    if (a.kind == kinds[k]) o.filter.kind = k;
-  }
+  // --kind all leaves the filter at -1, every kind.
+  if (const auto kind = parse_ray_kind(a.kind)) o.filter.kind = static_cast<int>(*kind);
 
   const std::string scene_path = find_scene(tree, a.scene);
   // The screenshot may not replace any file the run reads, nor anything but a regular file.
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot", a.screenshot, "Render to this PNG without a window and exit");
   app.add_option("--size", a.size, "Window or screenshot size WxH")->capture_default_str();
   app.add_option("--view", a.view, "Camera preset")
-      ->check(CLI::IsMember({"camera", "top", "side", "fit"}))
+      ->check(CLI::IsMember(names_in(kViewPresetNames)))
       ->capture_default_str();
   app.add_option("--export-vtp", a.export_vtp,
                  "Write rays, hits, spheres, meshes, camera, lights as .vtp files here");
@@ -252,7 +252,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--spheres", a.spheres,
                  "Bounding spheres: tested (by the rays shown), all (one level), none")
-      ->check(CLI::IsMember({"tested", "all", "none"}))
+      ->check(CLI::IsMember(names_in(kSphereModeNames)))
       ->capture_default_str();
   app.add_option("--sphere-level", a.sphere_level,
                  "The sphere tree's level shown with --spheres all")
@@ -265,7 +265,7 @@ int main(int argc, char** argv) {
   app.add_option("--generation", a.generation, "Show only rays of this generation")
       ->check(CLI::Range(0, 1000));
   app.add_option("--kind", a.kind, "Show only rays of this kind")
-      ->check(CLI::IsMember({"all", "primary", "reflected", "refracted", "shadow"}))
+      ->check(CLI::IsMember(kind_choices()))
       ->capture_default_str();
   app.add_option("--compare", a.compare,
                  "A second ray tree of the same pixel (yours), drawn over the first, dashed");

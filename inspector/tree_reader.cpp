@@ -89,15 +89,20 @@ class Value {
     if (!j_.is_string()) fail("a string");
     return j_.get<std::string>();
   }
-  std::string one_of(std::initializer_list<const char*> names) const {
+  std::string one_of(const std::vector<std::string>& names) const {
     std::string list;
-    for (const char* n : names) list += (list.empty() ? "" : ", ") + std::string("\"") + n + "\"";
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + std::string("\"") + n + "\"";
     if (!j_.is_string()) fail("one of " + list);
     const std::string s = j_.get<std::string>();
-    for (const char* n : names) {
+    for (const auto& n : names) {
       if (s == n) return s;
     }
     fail("one of " + list);
+  }
+  // The value one of the table's names means (a stage, a kind of ray, ...).
+  template <class T, size_t N>
+  T named(const NameTable<T, N>& table) const {
+    return *value_in(table, one_of(names_in(table)));
   }
   Vec3 vec3() const {
     auto e = items(3, "an array of 3 numbers [x, y, z]");
@@ -118,43 +123,25 @@ class Value {
 
 constexpr int64_t kMaxIndex = std::numeric_limits<int32_t>::max();
 
-RayKind read_kind(const Value& v) {
-  const std::string k = v.one_of({"primary", "reflected", "refracted", "shadow"});
-  if (k == "primary") return RayKind::primary;
-  if (k == "reflected") return RayKind::reflected;
-  if (k == "refracted") return RayKind::refracted;
-  return RayKind::shadow;
-}
+RayKind read_kind(const Value& v) { return v.named(kRayKindNames); }
 
 RenderOptions read_options(const Value& o, std::string* accel) {
   RenderOptions r;
-  const Value stage = o.at("stage");
-  const auto s = parse_stage(stage.one_of(
-      {"primary", "frames", "reflection", "refraction", "shading", "shadows", "hierarchies"}));
-  r.stage = *s;
+  r.stage = o.at("stage").named(kStageNames);
   r.depth = static_cast<int>(o.at("depth").integer(1, 1000));
   // Absent in trees written before adaptive depth control, which traced every ray.
   r.min_weight = 0.0;
   if (auto w = o.get("min_weight")) r.min_weight = w->number();
-  r.transparency = o.at("transparency").one_of({"simple", "refraction"}) == "simple"
-                       ? TransparencyModel::simple
-                       : TransparencyModel::refraction;
+  r.transparency = o.at("transparency").named(kTransparencyNames);
   r.shadows = o.at("shadows").boolean();
   r.antialias = o.at("antialias").boolean();
-  *accel = o.at("accel").one_of({"brute", "spheres", "bvh", "embree"});
-  if (*accel == "brute")
-    r.accel = AccelKind::brute;
-  else if (*accel == "spheres")
-    r.accel = AccelKind::spheres;
-  else if (*accel == "bvh")
-    r.accel = AccelKind::bvh;
-  else
-    r.accel = AccelKind::embree;
-  r.texture_filter = o.at("texture_filter").one_of({"nearest", "mipmap"}) == "nearest"
-                         ? TextureFilter::nearest
-                         : TextureFilter::mipmap;
-  r.sphere_tree_nearest_first =
-      o.at("sphere_order").one_of({"original", "nearest-first"}) == "nearest-first";
+  // The accelerator that ran, never "auto".
+  std::vector<std::string> ran = accel_names();
+  std::erase(ran, accel_name(AccelKind::automatic));
+  *accel = o.at("accel").one_of(ran);
+  r.accel = *parse_accel(*accel);
+  r.texture_filter = o.at("texture_filter").named(kTextureFilterNames);
+  r.sphere_tree_nearest_first = o.at("sphere_order").named(kSphereOrderNames);
   return r;
 }
 
@@ -184,10 +171,7 @@ Light read_light(const Value& l, size_t index) {
     l.at("index").fail("index " + std::to_string(index) + " (lights are listed in order)");
   }
   Light light;
-  const std::string type = l.at("type").one_of({"omni", "spot", "spot_falloff"});
-  light.type = type == "omni"   ? LightType::omni
-               : type == "spot" ? LightType::spot
-                                : LightType::spot_falloff;
+  light.type = l.at("type").named(kLightTypeNames);
   light.position = l.at("position").vec3();
   light.direction = l.at("direction").vec3();
   light.cone = l.at("cone").number();

@@ -67,7 +67,6 @@ enum Layer {
 };
 const char* const kLayerNames[kLayerCount] = {
     "meshes", "rays", "hit points", "normals", "spheres", "lights", "camera", "legend", "image"};
-const char* const kViewNames[] = {"camera", "top", "side", "fit"};
 
 void set_color(vtkProperty* p, const Color& c) { p->SetColor(c.r, c.g, c.b); }
 
@@ -780,7 +779,7 @@ struct InspectorWindow::Impl {
     text->SetInput(panel_string().c_str());
     std::string st = std::filesystem::path(tree.path).filename().string() + "  pixel " +
                      std::to_string(pixel().x) + "," + std::to_string(pixel().y) + "\nview " +
-                     kViewNames[static_cast<int>(view)] + ", " + filter_string();
+                     name_in(kViewPresetNames, view) + ", " + filter_string();
     if (!tree.spheres.empty()) {
       st += "\nspheres: ";
       st += spheres == SphereMode::tested ? "tested by the rays shown"

@@ -18,6 +18,19 @@ struct Comparison;
 enum class ViewPreset { camera, top, side, fit };
 enum class SphereMode { tested, all, none };
 
+// The names --view and --spheres use (and the panel, for the view).
+inline constexpr NameTable<ViewPreset, 4> kViewPresetNames = {{
+    {ViewPreset::camera, "camera"},
+    {ViewPreset::top, "top"},
+    {ViewPreset::side, "side"},
+    {ViewPreset::fit, "fit"},
+}};
+inline constexpr NameTable<SphereMode, 3> kSphereModeNames = {{
+    {SphereMode::tested, "tested"},
+    {SphereMode::all, "all"},
+    {SphereMode::none, "none"},
+}};
+
 struct ViewOptions {
   ViewPreset view = ViewPreset::fit;
   double opacity = 0.3;  // of the meshes

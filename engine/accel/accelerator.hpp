@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "accel/accel_kind.hpp"
 #include "core/frame.hpp"
 #include "core/ray.hpp"
 
@@ -54,7 +55,7 @@ struct TraversalCounts {
 class Accelerator {
  public:
   virtual ~Accelerator() = default;
-  virtual std::string name() const = 0;
+  virtual std::string name() const = 0;  // its AccelKind's name (accel/accel_kind.hpp)
 
   // The engine's triangle test this search confirms its hits with, when it uses one of them:
   // the tracer then needs no second test to make the hit exact. Embree has its own.

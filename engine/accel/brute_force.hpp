@@ -8,7 +8,7 @@ namespace raystep {
 class BruteForce final : public Accelerator {
  public:
   BruteForce(const Scene& scene, TriangleTest test) : scene_(scene), test_(test) {}
-  std::string name() const override { return "brute"; }
+  std::string name() const override { return accel_name(AccelKind::brute); }
   std::optional<TriangleTest> triangle_test() const override { return test_; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;

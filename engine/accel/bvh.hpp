@@ -125,7 +125,7 @@ class Bvh final : public Accelerator {
   // The tree is the same whatever the number of threads.
   explicit Bvh(const Scene& scene, int threads = 0);
 
-  std::string name() const override { return "bvh"; }
+  std::string name() const override { return accel_name(AccelKind::bvh); }
   std::optional<TriangleTest> triangle_test() const override { return TriangleTest::frame; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;

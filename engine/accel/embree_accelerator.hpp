@@ -12,7 +12,7 @@ class EmbreeAccelerator final : public Accelerator {
   explicit EmbreeAccelerator(const Scene& scene);
   ~EmbreeAccelerator() override;
 
-  std::string name() const override { return "embree"; }
+  std::string name() const override { return accel_name(AccelKind::embree); }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;
   void all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,

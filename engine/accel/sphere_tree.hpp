@@ -45,7 +45,7 @@ class SphereTree final : public Accelerator {
 
   SphereTree(const Scene& scene, TriangleTest test, bool nearest_first);
 
-  std::string name() const override { return "spheres"; }
+  std::string name() const override { return accel_name(AccelKind::spheres); }
   std::optional<TriangleTest> triangle_test() const override { return test_; }
   std::optional<Hit> nearest(const RayQuery& query, TraversalCounts& counts,
                              TraversalObserver* observer) const override;

@@ -11,13 +11,30 @@
 //               - otherwise Kr = Part F and Kt = Part (1 - F), F the Fresnel reflectance,
 //                 and the transmitted ray bends by Snell's law.
 #include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "core/named_values.hpp"
 #include "core/vec.hpp"
 #include "scene/material.hpp"
 
 namespace raystep {
 
 enum class TransparencyModel { simple, refraction };
+
+// The names --transparency and the ray tree use.
+inline constexpr NameTable<TransparencyModel, 2> kTransparencyNames = {{
+    {TransparencyModel::simple, "simple"},
+    {TransparencyModel::refraction, "refraction"},
+}};
+constexpr const char* transparency_name(TransparencyModel m) {
+  return name_in(kTransparencyNames, m);
+}
+inline std::optional<TransparencyModel> parse_transparency(std::string_view name) {
+  return value_in(kTransparencyNames, name);
+}
+inline std::vector<std::string> transparency_names() { return names_in(kTransparencyNames); }
 
 constexpr double kMetalIndex = 10000.0;  // SPEC 4: "index above 10000": reflection only
 

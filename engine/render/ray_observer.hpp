@@ -4,16 +4,31 @@
 // records and calls the observer only when one is attached, so a render without an observer
 // pays one null-pointer test per event.
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "accel/accelerator.hpp"
 #include "core/color.hpp"
 #include "core/frame.hpp"
+#include "core/named_values.hpp"
 
 namespace raystep {
 
 enum class RayKind { primary, reflected, refracted, shadow };
-const char* ray_kind_name(RayKind k);
+
+// The names the ray tree and the inspector's --kind give the kinds of ray.
+inline constexpr NameTable<RayKind, 4> kRayKindNames = {{
+    {RayKind::primary, "primary"},
+    {RayKind::reflected, "reflected"},
+    {RayKind::refracted, "refracted"},
+    {RayKind::shadow, "shadow"},
+}};
+constexpr const char* ray_kind_name(RayKind k) { return name_in(kRayKindNames, k); }
+inline std::optional<RayKind> parse_ray_kind(std::string_view name) {
+  return value_in(kRayKindNames, name);
+}
+inline std::vector<std::string> ray_kind_names() { return names_in(kRayKindNames); }
 
 struct RayStart {
   RayKind kind = RayKind::primary;

@@ -24,17 +24,6 @@ AccelKind resolve_accel(const RenderOptions& o) {
   }
 }
 
-const char* accel_name(AccelKind k) {
-  switch (k) {
-    case AccelKind::automatic: return "auto";
-    case AccelKind::brute: return "brute";
-    case AccelKind::spheres: return "spheres";
-    case AccelKind::bvh: return "bvh";
-    case AccelKind::embree: return "embree";
-  }
-  return "";
-}
-
 std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, const RenderOptions& o) {
   const TriangleTest test = Tracer::triangle_test_for(o.stage);
   return build_accelerator(resolve_accel(o), scene, test, o.sphere_tree_nearest_first);

@@ -34,7 +34,6 @@ struct RenderControl {
 // the stage). Throws std::runtime_error when one was asked for that this build lacks.
 std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, const RenderOptions& options);
 AccelKind resolve_accel(const RenderOptions& options);
-const char* accel_name(AccelKind k);
 
 Image render_image(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
                    const TextureSampler& textures, RenderStats* stats = nullptr,

@@ -4,6 +4,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/named_values.hpp"
 
 namespace raystep {
 
@@ -17,10 +20,24 @@ enum class Stage {
   hierarchies,  // lesson 7: the same image as `shadows`, through the bounding-sphere tree
 };
 
-std::string_view stage_name(Stage s);
-std::optional<Stage> parse_stage(std::string_view name);
-const char* stage_names_list();  // "primary, frames, ..." for help and errors
+// The names --stage, the ray tree and the lessons give the stages, in lesson order.
+inline constexpr NameTable<Stage, 7> kStageNames = {{
+    {Stage::primary, "primary"},
+    {Stage::frames, "frames"},
+    {Stage::reflection, "reflection"},
+    {Stage::refraction, "refraction"},
+    {Stage::shading, "shading"},
+    {Stage::shadows, "shadows"},
+    {Stage::hierarchies, "hierarchies"},
+}};
+constexpr const char* stage_name(Stage s) { return name_in(kStageNames, s); }
+inline std::optional<Stage> parse_stage(std::string_view name) {
+  return value_in(kStageNames, name);
+}
+inline std::vector<std::string> stage_names() { return names_in(kStageNames); }
 
-inline bool at_least(Stage s, Stage feature) { return static_cast<int>(s) >= static_cast<int>(feature); }
+inline bool at_least(Stage s, Stage feature) {
+  return static_cast<int>(s) >= static_cast<int>(feature);
+}
 
 }  // namespace raystep

@@ -51,16 +51,6 @@ double uv_per_length(const Scene& scene, uint32_t tri) {
 }
 }  // namespace
 
-const char* ray_kind_name(RayKind k) {
-  switch (k) {
-    case RayKind::primary: return "primary";
-    case RayKind::reflected: return "reflected";
-    case RayKind::refracted: return "refracted";
-    case RayKind::shadow: return "shadow";
-  }
-  return "";
-}
-
 RayCounts& RayCounts::operator+=(const RayCounts& o) {
   for (size_t i = 0; i < by_kind.size(); ++i) by_kind[i] += o.by_kind[i];
   traversal.nodes += o.traversal.nodes;

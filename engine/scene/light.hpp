@@ -1,6 +1,12 @@
 #pragma once
 // Lights are points that are never drawn (SPEC section 1).
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "core/color.hpp"
+#include "core/named_values.hpp"
 
 namespace raystep {
 
@@ -10,18 +16,17 @@ enum class LightType {
   spot_falloff,  // the same cone, full on the axis, falling linearly in angle to 0 at the edge
 };
 
-// The type as the scene file and the ray tree spell it ("omni", "spot", "spot_falloff").
-inline const char* light_type_name(LightType t) {
-  switch (t) {
-    case LightType::omni:
-      return "omni";
-    case LightType::spot:
-      return "spot";
-    case LightType::spot_falloff:
-      return "spot_falloff";
-  }
-  return "";
+// The type as the scene file and the ray tree spell it.
+inline constexpr NameTable<LightType, 3> kLightTypeNames = {{
+    {LightType::omni, "omni"},
+    {LightType::spot, "spot"},
+    {LightType::spot_falloff, "spot_falloff"},
+}};
+constexpr const char* light_type_name(LightType t) { return name_in(kLightTypeNames, t); }
+inline std::optional<LightType> parse_light_type(std::string_view name) {
+  return value_in(kLightTypeNames, name);
 }
+inline std::vector<std::string> light_type_names() { return names_in(kLightTypeNames); }
 
 struct Light {
   LightType type = LightType::omni;

@@ -98,16 +98,10 @@ CameraDescription read_camera(const JsonReader& r) {
 LightDescription read_light(const JsonReader& r) {
   LightDescription d;
   if (auto n = r.get("name")) d.name = n->string();
-  const std::string type = r.at("type").string();
+  const auto type = parse_light_type(r.at("type").string());
+  if (!type) r.at("type").fail(quoted_alternatives(light_type_names()));
   Light& l = d.light;
-  if (type == "omni")
-    l.type = LightType::omni;
-  else if (type == "spot")
-    l.type = LightType::spot;
-  else if (type == "spot_falloff")
-    l.type = LightType::spot_falloff;
-  else
-    r.at("type").fail("\"omni\", \"spot\" or \"spot_falloff\"");
+  l.type = *type;
   // An omni light has no direction or cone: such fields would be silently dropped, so warn.
   if (l.type == LightType::omni)
     r.warn_unknown({"name", "type", "position", "intensity"});

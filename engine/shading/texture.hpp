@@ -8,11 +8,25 @@
 #include <memory>
 #include <utility>
 
+#include "core/named_values.hpp"
 #include "scene/scene.hpp"
 
 namespace raystep {
 
 enum class TextureFilter { nearest, mipmap };
+
+// The names --texture-filter and the ray tree use.
+inline constexpr NameTable<TextureFilter, 2> kTextureFilterNames = {{
+    {TextureFilter::nearest, "nearest"},
+    {TextureFilter::mipmap, "mipmap"},
+}};
+constexpr const char* texture_filter_name(TextureFilter f) {
+  return name_in(kTextureFilterNames, f);
+}
+inline std::optional<TextureFilter> parse_texture_filter(std::string_view name) {
+  return value_in(kTextureFilterNames, name);
+}
+inline std::vector<std::string> texture_filter_names() { return names_in(kTextureFilterNames); }
 
 // The nearest filter's texel (column, row) for (u, v) in an image of width x height texels:
 // the fractional parts of u and v (the texture repeats), v turned upside down (row 0 is the

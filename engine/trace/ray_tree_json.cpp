@@ -117,12 +117,12 @@ json options_json(const TraceHeader& h) {
   return {{"stage", std::string(stage_name(o.stage))},
           {"depth", o.depth},
           {"min_weight", o.min_weight},
-          {"transparency", o.transparency == TransparencyModel::simple ? "simple" : "refraction"},
+          {"transparency", transparency_name(o.transparency)},
           {"shadows", o.shadows},
           {"antialias", o.antialias},
           {"accel", h.accel_name},
-          {"texture_filter", o.texture_filter == TextureFilter::nearest ? "nearest" : "mipmap"},
-          {"sphere_order", o.sphere_tree_nearest_first ? "nearest-first" : "original"}};
+          {"texture_filter", texture_filter_name(o.texture_filter)},
+          {"sphere_order", sphere_order_name(o.sphere_tree_nearest_first)}};
 }
 
 // The header: everything the inspector needs besides the rays, written once.

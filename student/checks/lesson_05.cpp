@@ -171,10 +171,6 @@ struct FactorInput {
   std::string what;
 };
 
-const char* type_name(LightType t) {
-  return t == LightType::omni ? "omni" : t == LightType::spot ? "spot" : "spot_falloff";
-}
-
 // A unit vector at `angle` from `axis`.
 Vec3 at_angle(const Vec3& axis, double angle, std::mt19937& rng) {
   Vec3 side = glm::cross(axis, random_unit(rng));
@@ -209,7 +205,7 @@ std::vector<FactorInput> factor_inputs() {
 }
 
 std::string describe(const FactorInput& f) {
-  std::string s = std::string(type_name(f.light.type)) + " light at " + show(f.light.position);
+  std::string s = light_type_name(f.light.type) + std::string(" light at ") + show(f.light.position);
   if (f.light.type != LightType::omni) {
     s += ", direction " + show(f.light.direction) + ", cone " + show(f.light.cone) + " rad (" +
          show(f.light.cone * 180.0 / M_PI) + " degrees)";

@@ -119,7 +119,7 @@ SlotVerdict check_surface_transmission(const PlugIns& yours) {
         const double engine = surface_transmission(model, s.material, s.index, n, d);
         if (close(mine, engine)) continue;
         const std::string input =
-            std::string(model == TransparencyModel::simple ? "simple" : "refraction") + " model, " +
+            std::string(transparency_name(model)) + " model, " +
             s.name + ", face normal " + show(n) + ", feeler direction " + show(d) +
             " (direction . normal = " + show(glm::dot(d, n)) + ")";
         return failed(slot, input, show(mine), show(engine), difference(mine, engine),
