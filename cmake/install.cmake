@@ -21,15 +21,23 @@ install(TARGETS ${programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONEN
 install(TARGETS raystep_engine EXPORT raystepTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Development)
 
-# Every engine header but two:
-# - scene/json_reader.hpp includes <nlohmann/json.hpp>: it is the scene reader's and the ray-tree
-#   reader's helper, not part of the library's interface, and leaving it out keeps nlohmann_json
-#   out of the installed headers (the library still links it; the config finds it).
+# Every engine header but these:
+# - the headers that include a privately linked library's header, which are the engine's own
+#   helpers, not part of its interface; leaving them out keeps the installed headers free of
+#   everything but glm (scripts/test-install.sh checks it; the library still links the others
+#   and the config finds them):
+#   scene/json_reader.hpp (nlohmann/json), the scene reader's and the ray-tree reader's helper;
+#   shading/decoded_texture_input.hpp (OpenImageIO), shading/texture.cpp's;
 # - accel/embree_accelerator.hpp when the library was built without Embree: nothing defines it.
-set(header_excludes PATTERN json_reader.hpp EXCLUDE)
+set(internal_headers scene/json_reader.hpp shading/decoded_texture_input.hpp)
 if(NOT RAYSTEP_ENGINE_HAS_EMBREE)
-  list(APPEND header_excludes PATTERN embree_accelerator.hpp EXCLUDE)
+  list(APPEND internal_headers accel/embree_accelerator.hpp)
 endif()
+set(header_excludes)
+foreach(header ${internal_headers})
+  string(REPLACE "." "\\." pattern "/${header}$")
+  list(APPEND header_excludes REGEX "${pattern}" EXCLUDE)
+endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/raystep
         COMPONENT Development FILES_MATCHING PATTERN "*.hpp" ${header_excludes})
 

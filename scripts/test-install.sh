@@ -65,6 +65,20 @@ for d in core scene render; do
 done
 [ ! -e "$prefix/include/raystep/scene/json_reader.hpp" ] || fail "scene/json_reader.hpp (nlohmann) is installed"
 [ -z "$(find "$prefix/include" ! -name '*.hpp' -type f)" ] || fail "files other than headers under include/"
+# The installed headers include the standard library, glm and one another, nothing else: a header
+# that needs a privately linked library belongs in cmake/install.cmake's internal_headers.
+while IFS= read -r line; do
+  header=${line%%:*}
+  target=$(echo "${line#*:}" | sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*([<"][^>"]*[>"]).*/\1/')
+  case "$target" in
+    \<glm/*\>) ;;
+    \<*/*\> | \<*.*\>) fail "installed $header includes $target (a private dependency?)" ;;
+    \<*\>) ;;
+    \"*\") [ -f "$prefix/include/raystep/${target//\"/}" ] ||
+           fail "installed $header includes $target, which is not installed" ;;
+    *) fail "installed $header: cannot read #include $target" ;;
+  esac
+done < <(cd "$prefix/include/raystep" && grep -HE '^[[:space:]]*#[[:space:]]*include' $(find . -name '*.hpp' | sort) | sed 's|^\./||')
 for p in raystep raystep-student; do
   [ -x "$prefix/bin/$p" ] || fail "no bin/$p"
 done
