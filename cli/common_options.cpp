@@ -6,7 +6,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "command_line_errors.hpp"
 #include "core/error.hpp"
+#include "render/material_warnings.hpp"
 #include "scene/build.hpp"
 #include "scene/limits.hpp"
 #include "scene/scene_json.hpp"
@@ -16,7 +18,7 @@ namespace raystep::cli {
 void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("scene", o.scene_path, "Scene file (JSON, docs/scene-format.md)")->required();
   app.add_option("--stage", o.stage, "Features on, in lesson order")
-      ->check(CLI::IsMember(stage_names()))
+      ->check(one_of(stage_names()))
       ->capture_default_str();
   app.add_option("--width", o.width, "Image width in pixels (default: the scene's)")
       ->check(CLI::Range(1, limits::kMaxImageSide));
@@ -32,7 +34,7 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
       ->capture_default_str();
   app.add_option("--transparency", o.transparency,
                  "Transparency model: simple (Kr, Kt of the triangle) or refraction (Fresnel)")
-      ->check(CLI::IsMember(transparency_names()))
+      ->check(one_of(transparency_names()))
       ->capture_default_str();
   app.add_flag("--no-shadows{true},--shadows{false}", o.no_shadows,
                "Shadow feelers off or on (on by default from stage shadows)");
@@ -40,14 +42,14 @@ void add_common_options(CLI::App& app, CommonOptions& o) {
   app.add_option("--threads", o.threads, "Threads (default: all cores)")
       ->check(CLI::Range(0, 1024));
   app.add_option("--accel", o.accel, "Accelerator: " + joined(accel_names()))
-      ->check(CLI::IsMember(accel_names()))
+      ->check(one_of(accel_names()))
       ->capture_default_str();
   app.add_option("--texture-filter", o.texture_filter, "nearest (the original's) or mipmap")
-      ->check(CLI::IsMember(texture_filter_names()))
+      ->check(one_of(texture_filter_names()))
       ->capture_default_str();
   app.add_option("--sphere-order", o.sphere_order,
                  "Sphere tree child order: original (as stored) or nearest-first")
-      ->check(CLI::IsMember(sphere_order_names()))
+      ->check(one_of(sphere_order_names()))
       ->capture_default_str();
   app.add_option("--screen-distance", o.screen_distance, "Camera-to-screen distance h")
       ->check(finite_range(1e-9, 1e6));
@@ -86,6 +88,10 @@ RenderOptions to_render_options(const CommonOptions& o) {
 SceneDescription load_and_move(const CommonOptions& o) {
   std::vector<std::string> warnings;
   SceneDescription d = load_scene_description(o.scene_path, &warnings);
+  // Materials that the chosen transparency model will show otherwise than their numbers ask.
+  const RenderOptions chosen = to_render_options(o);
+  for (auto& w : material_warnings(d, chosen.stage, chosen.transparency))
+    warnings.push_back(std::move(w));
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   if (o.width > 0) d.camera.width = o.width;
   if (o.height > 0) d.camera.height = o.height;

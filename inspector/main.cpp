@@ -5,6 +5,7 @@
 // same pixel (the student's) is drawn over the first in its own style.
 
 #include <CLI/CLI.hpp>
+#include <vtkVersionMacros.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 
 #include "core/error.hpp"
 #include "core/output_target.hpp"
+#include "core/version.hpp"
 #include "core/whole_number.hpp"
 #include "display.hpp"
 #include "export_vtp.hpp"
@@ -232,6 +234,12 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   CLI::App app{"raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md)"};
+  app.set_version_flag(
+      "--version",
+      [] {
+        return version_text("raystep-inspect", {{"CLI11", CLI11_VERSION}, {"VTK", VTK_VERSION}});
+      },
+      "Print the version of raystep and of the libraries it uses, and exit");
   Args a;
   app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`")->required();
   app.add_option("--scene", a.scene, "Scene file (default: the one the tree names)");
