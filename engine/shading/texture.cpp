@@ -1,5 +1,6 @@
 #include "shading/texture.hpp"
 
+#include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/texture.h>
 
 #include <algorithm>
@@ -7,47 +8,44 @@
 
 #include "core/error.hpp"
 #include "plugins/plug_ins.hpp"
+#include "shading/decoded_texture_input.hpp"
 
 namespace raystep {
 
+// Its destructor also runs when the sampler's constructor throws half way: the texture
+// system goes, and every image lent to it is withdrawn.
 struct TextureSampler::System {
   OIIO::TextureSystem* ts = nullptr;
   std::vector<OIIO::ustring> names;
+  ~System() {
+    if (ts) OIIO::TextureSystem::destroy(ts);
+    for (const auto& name : names) withdraw_decoded_texture(name.string());
+  }
 };
 
 TextureSampler::TextureSampler(const Scene& scene, TextureFilter filter)
     : scene_(scene), filter_(filter), system_(std::make_unique<System>()) {
   if (filter_ == TextureFilter::mipmap && !scene.textures.empty()) {
-    // A private texture system: its cache and its MIP levels, built on first use from the
-    // plain image files ("automip"), belong to this render.
+    // A private texture system: its cache and its MIP levels, built on first use ("automip"),
+    // belong to this render. It reads the scene's decoded images, lent under names made of
+    // this sampler's address and the texture's index (shading/decoded_texture_input.hpp).
     system_->ts = OIIO::TextureSystem::create(false);
     system_->ts->attribute("automip", 1);
-    // The texture system opens each file again, by its name, with the reader its extension
-    // names. Without this it would try every other reader on a file that reader refuses (a
-    // PNG named .jpg, or a file changed since read_image checked it), which on some inputs
-    // never ends (issue 11). read_image itself picks the reader by the file's first bytes.
-    OIIO::attribute("try_all_readers", 0);
-    for (const auto& t : scene.textures) {
-      system_->names.emplace_back(t.path);
-      int readable = 0;
-      system_->ts->get_texture_info(system_->names.back(), 0, OIIO::ustring("exists"),
-                                    OIIO::TypeInt, &readable);
-      if (!readable) {
-        const std::string error = system_->ts->geterror();
-        throw InputError(t.path, "",
-                         "a texture the mipmap filter can open by its extension (OpenImageIO's "
-                         "texture system chooses the reader by the name; --texture-filter nearest "
-                         "reads any)",
-                         "a file the reader of its extension cannot read" +
-                             (error.empty() ? std::string() : ": " + excerpt(error, 200)));
+    const std::string prefix =
+        "raystep-texture-" + std::to_string(reinterpret_cast<uintptr_t>(system_.get())) + "-";
+    for (size_t i = 0; i < scene.textures.size(); ++i) {
+      system_->names.emplace_back(prefix + std::to_string(i));
+      lend_decoded_texture(system_->names.back().string(), scene.textures[i].image);
+      if (!system_->ts->imagecache()->add_file(system_->names.back(),
+                                               &make_decoded_texture_input)) {
+        throw InputError(scene.textures[i].path, "", "a texture the mipmap filter can use",
+                         excerpt(system_->ts->geterror(), 200));
       }
     }
   }
 }
 
-TextureSampler::~TextureSampler() {
-  if (system_->ts) OIIO::TextureSystem::destroy(system_->ts);
-}
+TextureSampler::~TextureSampler() = default;
 
 std::pair<int, int> nearest_texel_of(int width, int height, const Vec2& uv) {
   const double s = uv.x - std::floor(uv.x);

@@ -4,7 +4,8 @@
 //   nearest: the original's rule, the texel whose centre is nearest. Cheap, and at a distance,
 //            where one pixel covers many texels, it picks one of them at random: moire.
 //   mipmap:  OpenImageIO's TextureSystem with trilinear MIP-mapping: the texture is averaged
-//            over the pixel's footprint, the improvement the original wished for.
+//            over the pixel's footprint, the improvement the original wished for. It reads
+//            the scene's decoded images (light), never the files again.
 #include <memory>
 #include <utility>
 

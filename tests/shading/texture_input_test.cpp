@@ -8,9 +8,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "core/transfer_curve.hpp"
 #include "scene/limits.hpp"
 #include "shading/texture.hpp"
 #include "support/paths.hpp"
@@ -106,6 +108,29 @@ TEST(texture_input, grey_images_are_copied_to_all_three_channels) {
   EXPECT_FLOAT_EQ(one.at(0, 0).b, 1.0f);
 }
 
+// Textures are light once read (docs/images.md): a PNG's codes are decoded by its own tag, and
+// one with no tag is sRGB, as every viewer takes it. One grey texel of code 128 of 255, three
+// ways: no tag and an sRGB chunk give srgb_decode(128/255) = 0.2158; gAMA 1.0 gives 128/255.
+TEST(texture_input, png_codes_are_decoded_to_light_by_their_tag) {
+  const std::string ihdr = big_endian(1) + big_endian(1) + std::string{8, 0, 0, 0, 0};
+  const std::string idat("\x78\x01\x01\x02\x00\xfd\xff\x00\x80\x00\x82\x00\x81",
+                         13);  // stored: {filter 0, 128}, then the Adler-32 of those bytes
+  auto png = [&](const std::string& tag) {
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + tag + chunk("IDAT", idat) +
+           chunk("IEND", "");
+  };
+  const double code = 128.0 / 255.0;
+  EXPECT_NEAR(read_image(write_file("untagged.png", png(""))).at(0, 0).r, srgb_decode(code), 1e-6);
+  EXPECT_NEAR(
+      read_image(write_file("srgb.png", png(chunk("sRGB", std::string(1, '\0'))))).at(0, 0).g,
+      srgb_decode(code), 1e-6);
+  EXPECT_NEAR(
+      read_image(write_file("linear.png", png(chunk("gAMA", big_endian(100000))))).at(0, 0).b, code,
+      1e-6);
+  // The codes themselves, for checking a screenshot's colours.
+  EXPECT_NEAR(read_image_codes(write_file("codes.png", png(""))).at(0, 0).r, code, 1e-6);
+}
+
 TEST(texture_input, a_fifo_or_a_sparse_file_is_refused_at_once) {
   const std::string dir = test::output_dir("texture_input_special");
   ASSERT_EQ(::mkfifo((dir + "/pipe.png").c_str(), 0600), 0);
@@ -145,27 +170,38 @@ TEST(texture_input, non_finite_uv_stays_inside_the_texture) {
   }
 }
 
-// The mipmap filter's texture system opens the file again by its name, with the reader its
-// extension names and no other (try_all_readers off): a PNG named .jpg, which read_image reads
-// by its first bytes, is refused with a message when the sampler is made, not sampled as black
-// or handed to every reader in turn.
-TEST(texture_input, the_mipmap_filter_refuses_a_file_its_extension_misnames) {
+// The mipmap filter's texture system reads the decoded image the scene holds, never the file
+// again (shading/decoded_texture_input.hpp): a PNG named .jpg is sampled as the PNG read_image
+// read, a file changed after loading changes nothing, and the texels are light.
+TEST(texture_input, the_mipmap_filter_samples_the_decoded_image_not_the_file) {
   const std::string dir = test::output_dir("texture_input_misnamed");
-  Image texels(4, 4, Color(0.5));
-  write_image(dir + "/t.png", texels);
+  write_image(dir + "/t.png", Image(4, 4, Color(0.5)));
   std::filesystem::copy_file(dir + "/t.png", dir + "/t.jpg");
   Scene scene;
   scene.textures.push_back({dir + "/t.jpg", read_image(dir + "/t.jpg")});
-  EXPECT_NO_THROW(TextureSampler(scene, TextureFilter::nearest));
-  try {
-    const TextureSampler mipmap(scene, TextureFilter::mipmap);
-    ADD_FAILURE() << "a PNG named .jpg was accepted by the mipmap filter";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--texture-filter nearest reads any"), std::string::npos)
-        << e.what();
+  write_image(dir + "/t.jpg", Image(4, 4, Color(1.0)));  // changed after the scene was loaded
+  const TextureSampler mipmap(scene, TextureFilter::mipmap);
+  const TextureSampler nearest(scene, TextureFilter::nearest);
+  for (const double footprint : {0.0, 0.3, 1.0}) {
+    const Color m = mipmap.sample(0, Vec2(0.4, 0.6), footprint);
+    // Light 0.5, stored as an sRGB code and decoded again: within half a code.
+    EXPECT_NEAR(m.g, 0.5, 0.004) << footprint;
+    EXPECT_FLOAT_EQ(m.g, nearest.sample(0, Vec2(0.4, 0.6), footprint).g) << footprint;
   }
-  scene.textures[0].path = dir + "/t.png";
-  EXPECT_NO_THROW(TextureSampler(scene, TextureFilter::mipmap));
+}
+
+// Two samplers of one scene at once (as the inspector and a render may hold) each lend their
+// own images, and a sampler's images are withdrawn when it goes.
+TEST(texture_input, samplers_lend_their_images_independently) {
+  Scene scene;
+  scene.textures.push_back({"red", Image(2, 2, Color(1, 0, 0))});
+  auto first = std::make_unique<TextureSampler>(scene, TextureFilter::mipmap);
+  Scene other;
+  other.textures.push_back({"blue", Image(2, 2, Color(0, 0, 1))});
+  const TextureSampler second(other, TextureFilter::mipmap);
+  EXPECT_FLOAT_EQ(first->sample(0, Vec2(0.5), 0.0).r, 1.0f);
+  first.reset();
+  EXPECT_FLOAT_EQ(second.sample(0, Vec2(0.5), 0.0).b, 1.0f);
 }
 
 }  // namespace
