@@ -61,6 +61,13 @@ inline std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// "\"a\", \"b\", \"c\"": the names quoted, as an error message lists them after "one of".
+inline std::string quoted_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& name : names) out += (out.empty() ? "\"" : ", \"") + name + "\"";
+  return out;
+}
+
 // "\"a\", \"b\" or \"c\"": the names as an error message expects one of them.
 inline std::string quoted_alternatives(const std::vector<std::string>& names) {
   std::string out;

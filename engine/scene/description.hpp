@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/named_values.hpp"
 #include "optics/dispersion.hpp"
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
@@ -24,6 +25,15 @@ struct TransformStep {
   double degrees = 0.0;  // for rotations (scene files use degrees; the engine radians)
 };
 using Transform = std::vector<TransformStep>;
+
+// The steps' names in a scene file's "transform" (each step is {"name": value}).
+inline constexpr NameTable<TransformStep::Kind, 5> kTransformStepNames = {{
+    {TransformStep::Kind::scale, "scale"},
+    {TransformStep::Kind::rotate_x, "rotate_x"},
+    {TransformStep::Kind::rotate_y, "rotate_y"},
+    {TransformStep::Kind::rotate_z, "rotate_z"},
+    {TransformStep::Kind::translate, "translate"},
+}};
 
 // The built-in parametric figures, made into triangle meshes (the original's menu of figures).
 struct SphereShape {
@@ -86,6 +96,16 @@ struct CameraMove {
   Kind kind = Kind::turn_right;
   double amount = 0.0;
 };
+
+// The moves' names in a scene file's camera "moves" (each move is {"name": amount}).
+inline constexpr NameTable<CameraMove::Kind, 6> kCameraMoveNames = {{
+    {CameraMove::Kind::turn_right, "turn_right"},
+    {CameraMove::Kind::turn_up, "turn_up"},
+    {CameraMove::Kind::roll, "roll"},
+    {CameraMove::Kind::move_right, "move_right"},
+    {CameraMove::Kind::move_up, "move_up"},
+    {CameraMove::Kind::move_forward, "move_forward"},
+}};
 
 struct CameraDescription {
   Vec3 position{0.0, 0.0, 5.0};

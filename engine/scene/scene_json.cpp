@@ -26,14 +26,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-constexpr std::pair<const char*, CameraMove::Kind> kCameraMoves[] = {
-    {"turn_right", CameraMove::Kind::turn_right},
-    {"turn_up", CameraMove::Kind::turn_up},
-    {"roll", CameraMove::Kind::roll},
-    {"move_right", CameraMove::Kind::move_right},
-    {"move_up", CameraMove::Kind::move_up},
-    {"move_forward", CameraMove::Kind::move_forward}};
-
 // ---- reading -------------------------------------------------------------------------------
 
 CameraDescription read_camera(const JsonReader& r) {
@@ -62,20 +54,10 @@ CameraDescription read_camera(const JsonReader& r) {
     for (const auto& m : moves->elements(1000)) {
       if (!m.json().is_object() || m.json().size() != 1) m.fail("an object with one camera move");
       const std::string key = m.json().begin().key();
+      const auto kind = value_in(kCameraMoveNames, key);
+      if (!kind) m.fail("one of " + quoted_list(names_in(kCameraMoveNames)), "\"" + key + "\"");
       CameraMove move;
-      bool known = false;
-      for (const auto& [name, kind] : kCameraMoves) {
-        if (key == name) {
-          move.kind = kind;
-          known = true;
-        }
-      }
-      if (!known) {
-        m.fail(
-            "one of \"turn_right\", \"turn_up\", \"roll\", \"move_right\", \"move_up\", "
-            "\"move_forward\"",
-            "\"" + key + "\"");
-      }
+      move.kind = *kind;
       const bool turn = move.kind == CameraMove::Kind::turn_right ||
                         move.kind == CameraMove::Kind::turn_up ||
                         move.kind == CameraMove::Kind::roll;
@@ -143,35 +125,33 @@ MaterialDescription read_material(const JsonReader& r) {
 }
 
 TransformStep read_step(const JsonReader& r) {
-  if (!r.json().is_object() || r.json().size() != 1) {
-    r.fail(
-        "an object with one of \"scale\", \"rotate_x\", \"rotate_y\", \"rotate_z\", "
-        "\"translate\"");
-  }
-  TransformStep s;
+  const std::string steps = quoted_list(names_in(kTransformStepNames));
+  if (!r.json().is_object() || r.json().size() != 1) r.fail("an object with one of " + steps);
   const std::string key = r.json().begin().key();
+  const auto kind = value_in(kTransformStepNames, key);
+  if (!kind) r.fail("one of " + steps, "\"" + key + "\"");
+  TransformStep s;
+  s.kind = *kind;
   const JsonReader v = r.at(key.c_str());
-  if (key == "scale") {
-    s.kind = TransformStep::Kind::scale;
-    if (v.json().is_number()) {
-      s.value = Vec3(v.positive(1e6));
-    } else {
-      s.value = v.vec3();
-      for (int k = 0; k < 3; ++k) {
-        if (!(s.value[k] > 0) || s.value[k] > 1e6) v.fail("three factors in (0, 1e6]");
+  switch (s.kind) {
+    case TransformStep::Kind::scale:
+      if (v.json().is_number()) {
+        s.value = Vec3(v.positive(1e6));
+      } else {
+        s.value = v.vec3();
+        for (int k = 0; k < 3; ++k) {
+          if (!(s.value[k] > 0) || s.value[k] > 1e6) v.fail("three factors in (0, 1e6]");
+        }
       }
-    }
-  } else if (key == "rotate_x" || key == "rotate_y" || key == "rotate_z") {
-    s.kind = key == "rotate_x"   ? TransformStep::Kind::rotate_x
-             : key == "rotate_y" ? TransformStep::Kind::rotate_y
-                                 : TransformStep::Kind::rotate_z;
-    s.degrees = v.number_in(-1e6, 1e6);
-  } else if (key == "translate") {
-    s.kind = TransformStep::Kind::translate;
-    s.value = v.vec3();
-  } else {
-    r.fail("one of \"scale\", \"rotate_x\", \"rotate_y\", \"rotate_z\", \"translate\"",
-           "\"" + key + "\"");
+      break;
+    case TransformStep::Kind::rotate_x:
+    case TransformStep::Kind::rotate_y:
+    case TransformStep::Kind::rotate_z:
+      s.degrees = v.number_in(-1e6, 1e6);
+      break;
+    case TransformStep::Kind::translate:
+      s.value = v.vec3();
+      break;
   }
   return s;
 }
@@ -484,31 +464,15 @@ ordered write_inline(const InlineMesh& m) {
   return j;
 }
 
-const char* step_name(TransformStep::Kind k) {
-  switch (k) {
-    case TransformStep::Kind::scale:
-      return "scale";
-    case TransformStep::Kind::rotate_x:
-      return "rotate_x";
-    case TransformStep::Kind::rotate_y:
-      return "rotate_y";
-    case TransformStep::Kind::rotate_z:
-      return "rotate_z";
-    case TransformStep::Kind::translate:
-      return "translate";
-  }
-  return "";
-}
-
 ordered write_transform(const Transform& steps) {
   ordered t = ordered::array();
   for (const auto& step : steps) {
     ordered e;
     if (step.kind == TransformStep::Kind::rotate_x || step.kind == TransformStep::Kind::rotate_y ||
         step.kind == TransformStep::Kind::rotate_z) {
-      e[step_name(step.kind)] = step.degrees;
+      e[name_in(kTransformStepNames, step.kind)] = step.degrees;
     } else {
-      e[step_name(step.kind)] = vec(step.value);
+      e[name_in(kTransformStepNames, step.kind)] = vec(step.value);
     }
     t.push_back(e);
   }
@@ -534,9 +498,7 @@ std::string scene_description_to_json(const SceneDescription& s) {
   if (!s.camera.moves.empty()) {
     ordered moves = ordered::array();
     for (const auto& m : s.camera.moves) {
-      for (const auto& [name, kind] : kCameraMoves) {
-        if (kind == m.kind) moves.push_back({{name, m.amount}});
-      }
+      moves.push_back({{name_in(kCameraMoveNames, m.kind), m.amount}});
     }
     cam["moves"] = moves;
   }

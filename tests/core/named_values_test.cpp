@@ -24,6 +24,7 @@ TEST(NamedValues, NamesAreListedInTheTablesOrder) {
   EXPECT_EQ(names_in(kColours), (std::vector<std::string>{"red", "green", "blue"}));
   EXPECT_EQ(joined(names_in(kColours)), "red, green, blue");
   EXPECT_EQ(quoted_alternatives(names_in(kColours)), "\"red\", \"green\" or \"blue\"");
+  EXPECT_EQ(quoted_list(names_in(kColours)), "\"red\", \"green\", \"blue\"");
   EXPECT_EQ(quoted_alternatives({"one"}), "\"one\"");
   EXPECT_EQ(quoted_alternatives({"one", "two"}), "\"one\" or \"two\"");
   EXPECT_EQ(joined({}), "");
