@@ -1,6 +1,7 @@
-// libFuzzer target: a mesh file of any content, in any of the formats we name, must be imported
-// or refused with an InputError. The import runs in the sandbox (scene/sandbox.hpp), so an
-// importer's own crash or hang becomes an error message; this target checks that it does.
+// libFuzzer target: a mesh file of any content, in any of the formats we name, must be imported,
+// with its materials and vertex colours, or refused with an InputError. The import runs in the
+// sandbox (scene/sandbox.hpp), so an importer's own crash or hang becomes an error message;
+// this target checks that it does.
 //
 // The sandbox's child is a fork of this process, so when the importer crashes there,
 // libFuzzer's crash handler runs in the child: it writes a crash-* file, but the child's stderr
@@ -23,9 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const raystep::fuzz::FuzzInputFile file(data + 1, size - 1, kExtensions[data[0] % 5]);
   try {
     if (in_process) {
-      (void)raystep::import_mesh_in_process(file.path(), 100000);
+      (void)raystep::import_mesh_in_process(file.path(), 100000, raystep::MeshSurfaces::imported);
     } else {
-      (void)raystep::import_mesh(file.path(), 100000, 5);
+      (void)raystep::import_mesh(file.path(), 100000, 5, raystep::MeshSurfaces::imported);
     }
   } catch (const raystep::InputError&) {
   }

@@ -7,8 +7,8 @@ set -euo pipefail
 packages=(
   # build
   cmake g++ ninja-build pkg-config
-  # fuzzing: clang with its libFuzzer and sanitizer runtimes
-  clang libclang-rt-14-dev
+  # fuzzing: clang with its libFuzzer and sanitizer runtimes; the format check
+  clang libclang-rt-14-dev clang-format
   # engine libraries
   libglm-dev libopenimageio-dev libopencv-core-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libassimp-dev libtbb-dev libembree-dev

@@ -14,6 +14,10 @@ target_compile_definitions(raystep_tests PRIVATE
   RAYSTEP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RAYSTEP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(raystep_tests raystep)
+# tests/cli/looks_like_povray_test.cpp hands scenes to POV-Ray through the bench's exporter.
+if(RAYSTEP_BUILD_BENCH)
+  add_dependencies(raystep_tests raystep-pov-export)
+endif()
 # Discovered at test time, not build time, so a build never runs the tests.
 gtest_discover_tests(raystep_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 

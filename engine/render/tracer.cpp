@@ -10,6 +10,7 @@
 #include "render/interface.hpp"
 #include "shading/lights.hpp"
 #include "shading/surface_normal.hpp"
+#include "shading/vertex_color.hpp"
 #include "shading/whitted.hpp"
 #include "shadows/feeler.hpp"
 
@@ -209,6 +210,8 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
     c = textures_.sample(m.texture, surface.uv, footprint);
     if (textures_.filter() == TextureFilter::nearest) surface.texel = textures_.nearest_texel(m.texture, surface.uv);
   }
+  // A mesh file's colours per vertex multiply C, at every stage (shading/vertex_color.hpp).
+  if (!scene_.vertex_colors.empty()) c *= interpolated_vertex_color(scene_, shown.triangle, shown.u, shown.v);
 
   // The media on either side (lesson 4): the ray travelled in the innermost of `before`, and
   // goes on in the innermost of `beyond`.

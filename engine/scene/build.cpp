@@ -7,8 +7,10 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "scene/imported_materials.hpp"
 #include "scene/limits.hpp"
 #include "scene/mesh_import.hpp"
+#include "scene/sandbox.hpp"
 #include "scene/shapes.hpp"
 #include "scene/transform.hpp"
 
@@ -123,20 +125,43 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
   };
 
   size_t degenerate = 0;
+  std::set<std::string> warned_meshes;  // what a mesh file's materials lack, said once per file
   for (size_t i = 0; i < d.objects.size(); ++i) {
     const ObjectDescription& od = d.objects[i];
     const std::string place = object_place(i);
     // The object's local materials: 0 is its own, 1 a checker plane's second colour, and an
-    // inline mesh's per-triangle names in the order they first appear.
-    std::vector<uint32_t> local{material_index.at(od.material)};
-    std::map<std::string, uint32_t> local_of_name{{od.material, 0}};
+    // inline mesh's per-triangle names in the order they first appear; or, for a mesh file
+    // without a material of the scene, the file's materials in its order.
+    std::vector<uint32_t> local;
+    std::map<std::string, uint32_t> local_of_name;
+    if (!od.uses_mesh_materials()) {
+      local.push_back(material_index.at(od.material));
+      local_of_name.emplace(od.material, 0);
+    }
+    double refraction_index = od.index();
 
     Mesh mesh;
     if (const auto* f = std::get_if<MeshFile>(&od.geometry)) {
       const std::string path = resolve_scene_path(d, f->path);
       const int64_t room = limits::kMaxTriangles - static_cast<int64_t>(scene.triangles.size());
       try {
-        mesh = import_mesh(path, room);
+        if (!od.uses_mesh_materials()) {
+          mesh = std::move(import_mesh(path, room).mesh);
+        } else {
+          ImportedMesh imported =
+              import_mesh(path, room, kImportTimeoutSeconds, MeshSurfaces::imported);
+          local = add_imported_materials(imported, path, scene, texture_index);
+          // The file's index of refraction, unless the scene gives one (or a dispersion).
+          std::vector<std::string> notes = imported.unmapped;
+          const auto index = imported_refraction_index(imported, &notes);
+          if (index && !od.refraction_index && !od.dispersion) refraction_index = *index;
+          if (!notes.empty() && warnings && warned_meshes.insert(path).second) {
+            std::string line = path + ": not mapped onto raystep's materials:";
+            for (size_t k = 0; k < notes.size(); ++k) line += (k ? "; " : " ") + notes[k];
+            warnings->push_back(line);
+          }
+          mesh = std::move(imported.mesh);
+        }
       } catch (const InputError& e) {
         throw InputError(
             d.file, place + "/mesh/file", e.expected(),
@@ -177,12 +202,18 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
 
     Object object;
     object.name = od.name.empty() ? "object " + std::to_string(i) : od.name;
-    object.refraction_index = od.refraction_index;
+    object.refraction_index = refraction_index;
     object.attenuation = od.attenuation;
-    object.dispersion = make_dispersion(od);
+    object.dispersion = od.dispersion ? make_dispersion(od) : no_dispersion(refraction_index);
     object.first_triangle = static_cast<uint32_t>(scene.triangles.size());
     const auto base = static_cast<uint32_t>(scene.vertices.size());
     scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    if (!mesh.vertex_colors.empty()) {
+      // The objects before this one, without colours, are white (shading/vertex_color.hpp).
+      scene.vertex_colors.resize(base, VertexColor(1.0f));
+      scene.vertex_colors.insert(scene.vertex_colors.end(), mesh.vertex_colors.begin(),
+                                 mesh.vertex_colors.end());
+    }
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
       const Vec3& a = mesh.vertices[tri[0]].position;
@@ -204,6 +235,9 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     object.triangle_count = static_cast<uint32_t>(scene.triangles.size()) - object.first_triangle;
     scene.objects.push_back(object);
   }
+  // And the objects after the last one with colours.
+  if (!scene.vertex_colors.empty())
+    scene.vertex_colors.resize(scene.vertices.size(), VertexColor(1.0f));
   if (degenerate > 0 && warnings) {
     warnings->push_back((d.file.empty() ? std::string("<scene>") : d.file) + ": dropped " +
                         std::to_string(degenerate) + " degenerate (zero-area) triangle" +

@@ -39,14 +39,14 @@ Camera make_camera(const CameraDescription& d) {
 }
 
 Dispersion make_dispersion(const ObjectDescription& d) {
-  if (!d.dispersion) return no_dispersion(d.refraction_index);
+  if (!d.dispersion) return no_dispersion(d.index());
   switch (d.dispersion->kind) {
     case DispersionDescription::Kind::abbe:
-      return dispersion_from_abbe(d.refraction_index, d.dispersion->value);
+      return dispersion_from_abbe(d.index(), d.dispersion->value);
     case DispersionDescription::Kind::cauchy_b:
-      return dispersion_from_cauchy_b(d.refraction_index, d.dispersion->value);
+      return dispersion_from_cauchy_b(d.index(), d.dispersion->value);
   }
-  return no_dispersion(d.refraction_index);
+  return no_dispersion(d.index());
 }
 
 }  // namespace raystep

@@ -81,12 +81,21 @@ struct DispersionDescription {
 struct ObjectDescription {
   std::string name;
   std::variant<MeshFile, Shape, InlineMesh> geometry;
-  std::string material;        // name in SceneDescription::materials
+  // A name in SceneDescription::materials. "" only for a mesh file: its own materials are used
+  // (scene/mesh_material.hpp), and a material named here always wins over them.
+  std::string material;
   std::optional<bool> smooth;  // overrides the material's smooth flag for this object
   Transform transform;
-  double refraction_index = 1.0;
+  // None: 1, or, for an object taking a mesh file's materials (and giving no dispersion), the
+  // IOR of the file's transparent materials.
+  std::optional<double> refraction_index;
   double attenuation = 0.0;
   std::optional<DispersionDescription> dispersion;  // none: the same index at every wavelength
+
+  bool uses_mesh_materials() const {
+    return material.empty() && std::holds_alternative<MeshFile>(geometry);
+  }
+  double index() const { return refraction_index.value_or(1.0); }
 };
 
 // A camera as written: it looks at a point or along a direction.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/color.hpp"
 #include "core/vec.hpp"
 
 namespace raystep {
@@ -22,10 +23,16 @@ struct Triangle {
   uint32_t object = 0;          // index into Scene::objects
 };
 
+// A colour given per vertex by a mesh file (a PLY's red/green/blue, a glTF's COLOR_0), in [0, 1].
+// Floats, not Color's doubles: no file gives more precision, and a big mesh pays half as much.
+// Kept beside the vertices, not in them, so that a mesh without colours pays nothing.
+using VertexColor = glm::vec3;
+
 // One object's mesh before it is placed in a scene: vertex indices are local to it, and the
 // material of each triangle is an index into the list of materials the object names.
 struct Mesh {
   std::vector<Vertex> vertices;
+  std::vector<VertexColor> vertex_colors;  // empty, or one per vertex
   std::vector<std::array<uint32_t, 3>> triangles;
   std::vector<uint32_t> triangle_material;  // one per triangle; empty = all use material 0
   bool has_normals = false;                 // false: compute area-weighted normals

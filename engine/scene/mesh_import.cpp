@@ -1,5 +1,6 @@
 #include "scene/mesh_import.hpp"
 
+#include <assimp/GltfMaterial.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <sys/stat.h>
@@ -12,7 +13,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <map>
 #include <new>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
@@ -84,13 +88,15 @@ class InputFileSystem : public Assimp::IOSystem {
 
 // ---- Joining repeated vertices ----------------------------------------------------------
 // OBJ and STL importers give every corner of every triangle a vertex of its own. Corners with
-// the same position, normal and uv are joined here with a hash table of vertex numbers:
+// the same position, normal, uv (and colour, when colours are read) are joined here with a
+// hash table of vertex numbers:
 // assimp's aiProcess_JoinIdenticalVertices does the same but, measured on a 5 M-triangle OBJ,
 // needs 1.4 GB more and five times as long.
 
 class VertexJoiner {
  public:
-  VertexJoiner(const aiMesh& m, bool normals, bool uvs) : m_(m), normals_(normals), uvs_(uvs) {
+  VertexJoiner(const aiMesh& m, bool normals, bool uvs, bool colors)
+      : m_(m), normals_(normals), uvs_(uvs), colors_(colors) {
     size_t slots = 16;
     while (slots < 2 * size_t{m.mNumVertices}) slots *= 2;
     table_.assign(slots, kEmpty);
@@ -115,6 +121,10 @@ class VertexJoiner {
     uint64_t h = mix(0xcbf29ce484222325ull, m_.mVertices[v]);
     if (normals_) h = mix(h, m_.mNormals[v]);
     if (uvs_) h = mix(h, m_.mTextureCoords[0][v]);
+    if (colors_) {
+      const aiColor4D& c = m_.mColors[0][v];
+      h = mix(h, aiColor3D(c.r, c.g, c.b));  // alpha is not used
+    }
     return h ^ (h >> 29);
   }
   bool same(unsigned a, unsigned b) const {
@@ -123,7 +133,8 @@ class VertexJoiner {
     };
     return eq(m_.mVertices[a], m_.mVertices[b], 3) &&
            (!normals_ || eq(m_.mNormals[a], m_.mNormals[b], 3)) &&
-           (!uvs_ || eq(m_.mTextureCoords[0][a], m_.mTextureCoords[0][b], 2));
+           (!uvs_ || eq(m_.mTextureCoords[0][a], m_.mTextureCoords[0][b], 2)) &&
+           (!colors_ || std::memcmp(&m_.mColors[0][a], &m_.mColors[0][b], 3 * sizeof(float)) == 0);
   }
   uint32_t insert(unsigned v) {
     const size_t mask = table_.size() - 1;
@@ -138,7 +149,7 @@ class VertexJoiner {
   }
 
   const aiMesh& m_;
-  bool normals_, uvs_;
+  bool normals_, uvs_, colors_;
   std::vector<uint32_t> table_;  // joined numbers, by hash
   std::vector<uint32_t> joined_;
   std::vector<unsigned> firsts_;
@@ -177,7 +188,197 @@ void check_vertex(const std::string& path, size_t number, const aiMesh& m, unsig
   }
 }
 
-Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
+// A vertex colour: three numbers in [0, 1], as a scene file's colours (alpha is not used).
+VertexColor checked_color(const std::string& path, size_t number, const aiColor4D& c) {
+  for (const float x : {c.r, c.g, c.b}) {
+    if (!(x >= 0.0f && x <= 1.0f)) {
+      throw InputError(path, "vertex " + std::to_string(number),
+                       "a colour of three numbers in [0, 1]",
+                       "[" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " +
+                           std::to_string(c.b) + "]");
+    }
+  }
+  return {c.r, c.g, c.b};
+}
+
+// ---- Materials, as the file gives them ----------------------------------------------------
+// What assimp read is put into a FileMaterial, in the file's terms; map_file_material
+// (scene/mesh_material.cpp) makes raystep's material of it. What has no place in raystep's
+// model is noted, once per kind, for the warning the scene builder gives.
+
+bool has_texture(const aiMaterial& m, std::initializer_list<aiTextureType> types) {
+  for (const aiTextureType t : types) {
+    if (m.GetTextureCount(t) > 0) return true;
+  }
+  return false;
+}
+
+std::optional<double> float_of(const aiMaterial& m, const char* key, unsigned type,
+                               unsigned index) {
+  ai_real x = 0;
+  if (m.Get(key, type, index, x) != AI_SUCCESS) return std::nullopt;
+  return double(x);
+}
+
+std::optional<Color> color_of(const aiMaterial& m, const char* key, unsigned type, unsigned index) {
+  aiColor3D c;
+  if (m.Get(key, type, index, c) != AI_SUCCESS) return std::nullopt;
+  return Color(c.r, c.g, c.b);
+}
+
+// Raw texels (a few formats store them so) as a binary PPM, which read_image decodes as it
+// decodes any image file; a compressed texture is already such a file.
+EmbeddedTexture embedded_texture_of(const aiTexture& t, const std::string& path,
+                                    const std::string& place) {
+  EmbeddedTexture out;
+  const int64_t room = limits::kMaxTextureBytes + (int64_t{64} << 20);
+  if (t.mHeight == 0) {
+    if (int64_t{t.mWidth} > room) {
+      throw InputError(path, place, "an embedded texture of at most " + byte_count_words(room),
+                       byte_count_words(t.mWidth));
+    }
+    out.format_hint = std::string(t.achFormatHint, strnlen(t.achFormatHint, HINTMAXTEXTURELEN));
+    const auto* bytes = reinterpret_cast<const unsigned char*>(t.pcData);
+    out.bytes.assign(bytes, bytes + t.mWidth);
+    return out;
+  }
+  if (t.mWidth > unsigned(limits::kMaxTextureSide) ||
+      t.mHeight > unsigned(limits::kMaxTextureSide)) {
+    throw InputError(path, place,
+                     "an embedded texture of at most " + std::to_string(limits::kMaxTextureSide) +
+                         " texels a side",
+                     std::to_string(t.mWidth) + " x " + std::to_string(t.mHeight));
+  }
+  out.format_hint = "ppm";
+  const std::string header =
+      "P6\n" + std::to_string(t.mWidth) + " " + std::to_string(t.mHeight) + "\n255\n";
+  out.bytes.assign(header.begin(), header.end());
+  for (size_t i = 0; i < size_t{t.mWidth} * t.mHeight; ++i) {
+    out.bytes.insert(out.bytes.end(), {t.pcData[i].r, t.pcData[i].g, t.pcData[i].b});
+  }
+  return out;
+}
+
+class MaterialReader {
+ public:
+  MaterialReader(const aiScene& scene, const std::string& path, ImportedMesh& out)
+      : scene_(scene), path_(path), out_(out) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    gltf_ = ext == ".gltf" || ext == ".glb";
+  }
+
+  // The file's material number `index`, as a FileMaterial.
+  FileMaterial read(unsigned index) {
+    const aiMaterial& m = *scene_.mMaterials[index];
+    FileMaterial f;
+    aiString name;
+    if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS) f.name = name.C_Str();
+    // Formats without materials (STL, OFF, PLY; an OBJ without MTL) get one from assimp, named
+    // "DefaultMaterial" or nothing. A glTF's are always its own: the spec says what a
+    // primitive without one looks like.
+    f.given = gltf_ || !(f.name.empty() || f.name == AI_DEFAULT_MATERIAL_NAME);
+    if (!f.given) return f;
+    const std::string place = file_material_place(f.name, index);
+
+    f.diffuse = color_of(m, AI_MATKEY_COLOR_DIFFUSE);
+    f.specular = color_of(m, AI_MATKEY_COLOR_SPECULAR);
+    f.shininess = float_of(m, AI_MATKEY_SHININESS);
+    f.ior = float_of(m, AI_MATKEY_REFRACTI);
+    f.transmission = float_of(m, AI_MATKEY_TRANSMISSION_FACTOR);
+    f.opacity = float_of(m, AI_MATKEY_OPACITY);
+    if (gltf_) {
+      // The base colour's alpha is an opacity only in "BLEND" mode; "OPAQUE" ignores it.
+      aiString mode;
+      const std::string alpha =
+          m.Get(AI_MATKEY_GLTF_ALPHAMODE, mode) == AI_SUCCESS ? mode.C_Str() : "";
+      if (alpha != "BLEND") f.opacity.reset();
+      if (alpha == "MASK") note("alpha masks (alphaMode MASK)");
+      if (const auto metal = float_of(m, AI_MATKEY_METALLIC_FACTOR); metal && *metal > 0.0)
+        note("metallic-roughness (metallicFactor above 0)");
+      int shading = 0;
+      if (m.Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Unlit)
+        note("unlit materials (KHR_materials_unlit)");
+    }
+    read_texture(m, f, place);
+    note_the_rest(m);
+    return f;
+  }
+
+  void note(const std::string& what) {
+    if (std::find(out_.unmapped.begin(), out_.unmapped.end(), what) == out_.unmapped.end())
+      out_.unmapped.push_back(what);
+  }
+
+ private:
+  void read_texture(const aiMaterial& m, FileMaterial& f, const std::string& place) {
+    if (m.GetTextureCount(aiTextureType_DIFFUSE) == 0) return;
+    if (m.GetTextureCount(aiTextureType_DIFFUSE) > 1)
+      note("layered diffuse textures (the first is used)");
+    aiString file;
+    aiTextureMapping mapping = aiTextureMapping_UV;
+    unsigned uv_set = 0;
+    if (m.GetTexture(aiTextureType_DIFFUSE, 0, &file, &mapping, &uv_set) != AI_SUCCESS) return;
+    f.texture = file.C_Str();
+    if (f.texture.empty()) return;
+    if (mapping != aiTextureMapping_UV)
+      note("texture projections other than by texture coordinates");
+    if (uv_set != 0) note("textures on a second set of texture coordinates (the first is used)");
+    aiUVTransform t;
+    if (m.Get(AI_MATKEY_UVTRANSFORM(aiTextureType_DIFFUSE, 0), t) == AI_SUCCESS &&
+        (t.mTranslation != aiVector2D(0, 0) || t.mScaling != aiVector2D(1, 1) || t.mRotation != 0))
+      note("texture transforms (offset, scale, rotation)");
+    if (f.diffuse && *f.diffuse != Color(1.0))
+      note("a diffuse colour beside its texture (the texture replaces it)");
+
+    const auto [texture, number] = scene_.GetEmbeddedTextureAndIndex(f.texture.c_str());
+    if (texture == nullptr) {
+      if (f.texture[0] == '*') {
+        throw InputError(
+            path_, place,
+            "an embedded texture the file holds (" + std::to_string(scene_.mNumTextures) + ")",
+            "'" + excerpt(f.texture) + "'");
+      }
+      return;  // a file beside the mesh, read by the scene builder
+    }
+    auto [it, added] = embedded_.emplace(number, int(out_.textures.size()));
+    if (added) out_.textures.push_back(embedded_texture_of(*texture, path_, place));
+    f.embedded_texture = it->second;
+  }
+
+  void note_the_rest(const aiMaterial& m) {
+    if (const auto e = color_of(m, AI_MATKEY_COLOR_EMISSIVE); e && *e != Color(0.0))
+      note("emission (Ke, emissiveFactor)");
+    if (has_texture(m, {aiTextureType_EMISSIVE, aiTextureType_EMISSION_COLOR}))
+      note("emission maps");
+    if (has_texture(m, {aiTextureType_NORMALS, aiTextureType_HEIGHT, aiTextureType_NORMAL_CAMERA,
+                        aiTextureType_DISPLACEMENT}))
+      note("normal, bump and displacement maps");
+    if (has_texture(
+            m, {aiTextureType_METALNESS, aiTextureType_DIFFUSE_ROUGHNESS, aiTextureType_UNKNOWN}))
+      note("metallic-roughness maps");
+    if (has_texture(m, {aiTextureType_SPECULAR, aiTextureType_SHININESS}))
+      note("specular and shininess maps");
+    if (has_texture(m, {aiTextureType_OPACITY, aiTextureType_TRANSMISSION}))
+      note("opacity and transmission maps");
+    if (has_texture(
+            m, {aiTextureType_LIGHTMAP, aiTextureType_AMBIENT_OCCLUSION, aiTextureType_AMBIENT}))
+      note("ambient-occlusion and light maps");
+    if (has_texture(m, {aiTextureType_REFLECTION})) note("reflection maps");
+    if (has_texture(m, {aiTextureType_SHEEN, aiTextureType_CLEARCOAT}) ||
+        float_of(m, AI_MATKEY_CLEARCOAT_FACTOR) || color_of(m, AI_MATKEY_SHEEN_COLOR_FACTOR))
+      note("sheen and clearcoat");
+  }
+
+  const aiScene& scene_;
+  const std::string& path_;
+  ImportedMesh& out_;
+  bool gltf_ = false;
+  std::map<int, int> embedded_;  // the file's texture number -> ImportedMesh::textures
+};
+
+ImportedMesh import_opened_mesh(const InputFile& file, int64_t max_triangles,
+                                MeshSurfaces surfaces) {
   const std::string& path = file.path();
   Assimp::Importer importer;
   importer.SetIOHandler(new InputFileSystem(file));  // the importer owns it
@@ -193,33 +394,71 @@ Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
                      importer.GetErrorString());
   }
 
+  const bool with_surfaces = surfaces == MeshSurfaces::imported;
   int64_t triangles = 0;
-  bool all_have_normals = true;
+  bool all_have_normals = true, any_has_colors = false;
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     triangles += scene->mMeshes[i]->mNumFaces;
     all_have_normals = all_have_normals && scene->mMeshes[i]->HasNormals();
+    any_has_colors = any_has_colors || scene->mMeshes[i]->HasVertexColors(0);
   }
   if (triangles == 0) throw InputError(path, "", "a mesh with triangles", "none");
   if (triangles > max_triangles) {
     throw InputError(path, "", "at most " + std::to_string(max_triangles) + " triangles",
                      std::to_string(triangles));
   }
+  const bool colors = with_surfaces && any_has_colors;
 
-  Mesh mesh;
+  ImportedMesh imported;
+  Mesh& mesh = imported.mesh;
+  MaterialReader materials(*scene, path, imported);
+  std::map<unsigned, uint32_t> material_of_file;  // the file's number -> imported.materials
   mesh.triangles.reserve(static_cast<size_t>(triangles));
+  if (with_surfaces) mesh.triangle_material.reserve(static_cast<size_t>(triangles));
   for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
     const aiMesh& m = *scene->mMeshes[i];
     const bool uvs = m.HasTextureCoords(0);
+    const bool own_colors = colors && m.HasVertexColors(0);
     const auto base = static_cast<uint32_t>(mesh.vertices.size());
-    const VertexJoiner joiner(m, all_have_normals, uvs);
+    const VertexJoiner joiner(m, all_have_normals, uvs, own_colors);
     mesh.vertices.reserve(mesh.vertices.size() + joiner.firsts().size());
     for (const unsigned v : joiner.firsts()) {
-      check_vertex(path, mesh.vertices.size() + 1, m, v, all_have_normals, uvs);
+      const size_t number = mesh.vertices.size() + 1;
+      check_vertex(path, number, m, v, all_have_normals, uvs);
       Vertex vertex;
       vertex.position = {m.mVertices[v].x, m.mVertices[v].y, m.mVertices[v].z};
       if (all_have_normals) vertex.normal = {m.mNormals[v].x, m.mNormals[v].y, m.mNormals[v].z};
       if (uvs) vertex.uv = {m.mTextureCoords[0][v].x, m.mTextureCoords[0][v].y};
       mesh.vertices.push_back(vertex);
+      // A part without colours, beside parts with them, is white: its material's colour shows.
+      if (colors)
+        mesh.vertex_colors.push_back(own_colors ? checked_color(path, number, m.mColors[0][v])
+                                                : VertexColor(1.0f));
+    }
+    uint32_t material = 0;
+    if (with_surfaces) {
+      if (m.GetNumUVChannels() > 1)
+        materials.note("a second set of texture coordinates (the first is used)");
+      if (m.GetNumColorChannels() > 1)
+        materials.note("a second set of vertex colours (the first is used)");
+      auto [it, added] =
+          material_of_file.emplace(m.mMaterialIndex, uint32_t(imported.materials.size()));
+      if (added) {
+        if (imported.materials.size() == kMaxFileMaterials) {
+          throw InputError(path, "",
+                           "a mesh of at most " + std::to_string(kMaxFileMaterials) + " materials",
+                           "more");
+        }
+        if (m.mMaterialIndex >= scene->mNumMaterials) {
+          throw InputError(path, "", "parts whose material the file holds",
+                           "material number " + std::to_string(m.mMaterialIndex) + " of " +
+                               std::to_string(scene->mNumMaterials));
+        }
+        const FileMaterial f = materials.read(m.mMaterialIndex);
+        imported.materials.push_back(map_file_material(
+            f, colors, path, file_material_place(f.name, m.mMaterialIndex), &imported.unmapped));
+      }
+      material = it->second;
     }
     for (unsigned f = 0; f < m.mNumFaces; ++f) {
       const aiFace& face = m.mFaces[f];
@@ -227,6 +466,7 @@ Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
       mesh.triangles.push_back({base + joiner.joined(face.mIndices[0]),
                                 base + joiner.joined(face.mIndices[1]),
                                 base + joiner.joined(face.mIndices[2])});
+      if (with_surfaces) mesh.triangle_material.push_back(material);
     }
   }
   if (mesh.triangles.empty()) throw InputError(path, "", "a mesh with triangles", "none");
@@ -243,18 +483,26 @@ Mesh import_opened_mesh(const InputFile& file, int64_t max_triangles) {
     }
     mesh.has_normals = usable;
   }
-  return mesh;
+  // The notes of map_file_material may repeat: one of each kind is enough.
+  std::vector<std::string> once;
+  for (auto& n : imported.unmapped) {
+    if (std::find(once.begin(), once.end(), n) == once.end()) once.push_back(std::move(n));
+  }
+  imported.unmapped = std::move(once);
+  return imported;
 }
 
 }  // namespace
 
-Mesh import_mesh_in_process(const std::string& path, int64_t max_triangles) {
+ImportedMesh import_mesh_in_process(const std::string& path, int64_t max_triangles,
+                                    MeshSurfaces surfaces) {
   const InputFile file(path, "a mesh file", limits::kMaxMeshFileBytes);
   check_mesh_file(file, max_triangles);
-  return import_opened_mesh(file, max_triangles);
+  return import_opened_mesh(file, max_triangles, surfaces);
 }
 
-Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds) {
+ImportedMesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds,
+                         MeshSurfaces surfaces) {
   // Opened and checked here, by our own code, before the importer runs in its sandbox.
   const InputFile file(path, "a mesh file", limits::kMaxMeshFileBytes);
   check_mesh_file(file, max_triangles);
@@ -263,7 +511,7 @@ Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_sec
   // when it is slower than 4 MiB a second. Ctrl-C stops it at any time.
   const int64_t allowed = timeout_seconds + file.size() / (int64_t{4} << 20);
   return run_sandboxed(
-      path, [&] { return import_opened_mesh(file, max_triangles); },
+      path, [&] { return import_opened_mesh(file, max_triangles, surfaces); },
       static_cast<int>(std::min<int64_t>(allowed, INT32_MAX)));
 }
 

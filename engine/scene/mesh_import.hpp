@@ -1,10 +1,12 @@
 #pragma once
 // Meshes from files, through assimp: OBJ, PLY, OFF, 3DS, STL and every other format it reads.
 // All meshes of the file are merged into one object; polygons are triangulated, and vertices
-// that repeat (same position, normal and uv) are joined, so the mesh shares its corners.
+// that repeat (same position, normal and uv, and colour when colours are read) are joined, so
+// the mesh shares its corners.
 #include <string>
 
 #include "scene/mesh.hpp"
+#include "scene/mesh_material.hpp"
 
 namespace raystep {
 
@@ -18,9 +20,18 @@ namespace raystep {
 // or aborts on an internal assertion (a truncated PLY header, an OFF file whose counts lie),
 // and a teaching tool must answer a broken file with a message, not a hang or a crash. It may
 // take `timeout_seconds`, and one second more for each 4 MiB of the file.
-Mesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds = 60);
+//
+// With MeshSurfaces::imported, the file's materials come too (scene/mesh_material.hpp): each
+// triangle's material, the vertex colours, the textures stored inside the file (bytes, not
+// yet decoded), and a note of what could not be mapped. A material value out of its range is
+// an InputError at "material 'NAME'". With MeshSurfaces::ignored (the default) only the
+// geometry is read, exactly as for an object that names its own material.
+enum class MeshSurfaces { ignored, imported };
+ImportedMesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds = 60,
+                         MeshSurfaces surfaces = MeshSurfaces::ignored);
 
 // The same in this process, with no protection: for tests of the import itself.
-Mesh import_mesh_in_process(const std::string& path, int64_t max_triangles);
+ImportedMesh import_mesh_in_process(const std::string& path, int64_t max_triangles,
+                                    MeshSurfaces surfaces = MeshSurfaces::ignored);
 
 }  // namespace raystep

@@ -27,7 +27,7 @@ namespace {
 
 // ---- The child's side: one byte of kind ('M' mesh, 'E' error), then the fields, in order.
 // The mesh is written straight from its arrays: a copy of it in a message would double the
-// child's memory at the largest meshes.
+// child's memory at the largest meshes. An array goes as its count, then its elements.
 
 void write_all(int fd, const void* data, size_t n) {
   const char* p = static_cast<const char*>(data);
@@ -48,13 +48,41 @@ void write_string(int fd, const std::string& s) {
   write_all(fd, s.data(), s.size());
 }
 
-void send(int fd, const Mesh& m) {
+template <class T>
+void write_array(int fd, const std::vector<T>& v) {
+  write_value(fd, uint64_t(v.size()));
+  write_all(fd, v.data(), v.size() * sizeof(T));
+}
+
+void send(int fd, const MeshMaterial& mm) {
+  const Material& m = mm.material;
+  write_string(fd, m.name);
+  for (const double x : {m.color.r, m.color.g, m.color.b, m.ka, m.kd, m.ks, m.kr, m.kt, m.phong})
+    write_value(fd, x);
+  write_value(fd, uint8_t(m.smooth));
+  write_string(fd, mm.texture);
+  write_value(fd, int32_t(mm.embedded_texture));
+  write_value(fd, uint8_t(mm.refraction_index.has_value()));
+  write_value(fd, mm.refraction_index.value_or(0.0));
+}
+
+void send(int fd, const ImportedMesh& imported) {
+  const Mesh& m = imported.mesh;
   write_value(fd, 'M');
-  write_value(fd, uint64_t(m.vertices.size()));
-  write_all(fd, m.vertices.data(), m.vertices.size() * sizeof(Vertex));
-  write_value(fd, uint64_t(m.triangles.size()));
-  write_all(fd, m.triangles.data(), m.triangles.size() * sizeof(m.triangles[0]));
+  write_array(fd, m.vertices);
+  write_array(fd, m.vertex_colors);
+  write_array(fd, m.triangles);
+  write_array(fd, m.triangle_material);
   write_value(fd, uint8_t(m.has_normals));
+  write_value(fd, uint64_t(imported.materials.size()));
+  for (const auto& mm : imported.materials) send(fd, mm);
+  write_value(fd, uint64_t(imported.textures.size()));
+  for (const auto& t : imported.textures) {
+    write_string(fd, t.format_hint);
+    write_array(fd, t.bytes);
+  }
+  write_value(fd, uint64_t(imported.unmapped.size()));
+  for (const auto& note : imported.unmapped) write_string(fd, note);
 }
 
 void send(int fd, const InputError& e) {
@@ -82,8 +110,8 @@ std::string memory_words(int64_t budget) {
   return "its memory limit of " + byte_count_words(budget) + " (scene/sandbox.hpp)";
 }
 
-[[noreturn]] void run_child(int fd, const std::string& path, const std::function<Mesh()>& import,
-                            int64_t memory_bytes) {
+[[noreturn]] void run_child(int fd, const std::string& path,
+                            const std::function<ImportedMesh()>& import, int64_t memory_bytes) {
   // Quiet (importers print their own complaints), limited, and gone at the end without
   // running the parent's exit handlers.
   const int null = ::open("/dev/null", O_WRONLY);
@@ -151,9 +179,70 @@ struct PipeReader {
 
 // The child's answer: a mesh, or the parts of its InputError; nothing if it stopped short.
 struct Answer {
-  std::optional<Mesh> mesh;
+  std::optional<ImportedMesh> mesh;
   std::optional<InputError> error;
 };
+
+// Counts beyond these cannot come from a sound child (mesh_import.cpp refuses more materials;
+// its notes are one per kind, a few dozen): they are not allocated.
+constexpr uint64_t kMaxMaterials = kMaxFileMaterials;
+constexpr uint64_t kMaxNotes = 1000;
+constexpr uint64_t kMaxEmbeddedTextureBytes = uint64_t(limits::kMaxTextureBytes) + (64u << 20);
+
+// An array of at most `max` elements; false when the child sent more, or stopped short.
+template <class T>
+bool read_array(PipeReader& pipe, std::vector<T>& v, uint64_t max) {
+  uint64_t n = 0;
+  if (!pipe.read(n) || n > max) return false;
+  v.resize(n);
+  return pipe.read(v.data(), n * sizeof(T));
+}
+
+bool read_material(PipeReader& pipe, MeshMaterial& mm) {
+  Material& m = mm.material;
+  uint8_t smooth = 0, has_index = 0;
+  int32_t embedded = -1;
+  double index = 0.0;
+  const bool whole = pipe.read(m.name) && pipe.read(m.color.r) && pipe.read(m.color.g) &&
+                     pipe.read(m.color.b) && pipe.read(m.ka) && pipe.read(m.kd) &&
+                     pipe.read(m.ks) && pipe.read(m.kr) && pipe.read(m.kt) && pipe.read(m.phong) &&
+                     pipe.read(smooth) && pipe.read(mm.texture) && pipe.read(embedded) &&
+                     pipe.read(has_index) && pipe.read(index);
+  m.smooth = smooth != 0;
+  mm.embedded_texture = embedded;
+  if (has_index) mm.refraction_index = index;
+  return whole;
+}
+
+// The surfaces' part of the answer, after the geometry; false when it is not sound.
+bool read_surfaces(PipeReader& pipe, ImportedMesh& imported) {
+  uint64_t count = 0;
+  if (!pipe.read(count) || count > kMaxMaterials) return false;
+  imported.materials.resize(count);
+  for (auto& mm : imported.materials) {
+    if (!read_material(pipe, mm)) return false;
+  }
+  if (!pipe.read(count) || count > imported.materials.size()) return false;
+  imported.textures.resize(count);
+  for (auto& t : imported.textures) {
+    if (!pipe.read(t.format_hint) || !read_array(pipe, t.bytes, kMaxEmbeddedTextureBytes))
+      return false;
+  }
+  if (!pipe.read(count) || count > kMaxNotes) return false;
+  imported.unmapped.resize(count);
+  for (auto& note : imported.unmapped) {
+    if (!pipe.read(note)) return false;
+  }
+  // Every index within its array.
+  for (const uint32_t m : imported.mesh.triangle_material) {
+    if (m >= imported.materials.size()) return false;
+  }
+  for (const auto& mm : imported.materials) {
+    if (mm.embedded_texture < -1 || mm.embedded_texture >= int64_t(imported.textures.size()))
+      return false;
+  }
+  return true;
+}
 
 Answer receive(PipeReader& pipe, const std::string& path) {
   Answer a;
@@ -167,17 +256,20 @@ Answer receive(PipeReader& pipe, const std::string& path) {
   }
   // Counts beyond the limits cannot come from a sound child: they are not allocated.
   const auto max_triangles = static_cast<uint64_t>(limits::kMaxTriangles);
-  Mesh m;
-  uint64_t nv = 0, nt = 0;
+  ImportedMesh imported;
+  Mesh& m = imported.mesh;
   uint8_t normals = 0;
-  if (kind != 'M' || !pipe.read(nv) || nv > 3 * max_triangles) return a;
-  m.vertices.resize(nv);
-  if (!pipe.read(m.vertices.data(), nv * sizeof(Vertex)) || !pipe.read(nt) || nt > max_triangles)
+  if (kind != 'M' || !read_array(pipe, m.vertices, 3 * max_triangles) ||
+      !read_array(pipe, m.vertex_colors, m.vertices.size()) ||
+      !read_array(pipe, m.triangles, max_triangles) ||
+      !read_array(pipe, m.triangle_material, m.triangles.size()) || !pipe.read(normals))
     return a;
-  m.triangles.resize(nt);
-  if (!pipe.read(m.triangles.data(), nt * sizeof(m.triangles[0])) || !pipe.read(normals)) return a;
+  // Colours and materials are none or one per vertex and triangle.
+  if (!m.vertex_colors.empty() && m.vertex_colors.size() != m.vertices.size()) return a;
+  if (!m.triangle_material.empty() && m.triangle_material.size() != m.triangles.size()) return a;
   m.has_normals = normals != 0;
-  a.mesh = std::move(m);
+  if (!read_surfaces(pipe, imported)) return a;
+  a.mesh = std::move(imported);
   return a;
 }
 
@@ -190,8 +282,8 @@ int wait_for(pid_t pid) {
 
 }  // namespace
 
-Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import,
-                   int timeout_seconds, int64_t memory_bytes) {
+ImportedMesh run_sandboxed(const std::string& path, const std::function<ImportedMesh()>& import,
+                           int timeout_seconds, int64_t memory_bytes) {
   int fds[2];
   if (::pipe(fds) != 0) return import();  // no pipe: import here, unprotected
   const pid_t pid = ::fork();

@@ -2,12 +2,13 @@
 // Runs a mesh import in a child process, so that a third-party importer that crashes, hangs
 // or swallows memory on a broken file cannot take raystep (or the machine) down with it. The
 // child sends the mesh (or its InputError) back through a pipe; the parent waits at most a
-// fixed time, and stops at once on Ctrl-C (core/interrupt.hpp).
+// fixed time, and stops at once on Ctrl-C (core/interrupt.hpp). The file's materials, vertex
+// colours and embedded textures come back with the mesh (scene/mesh_material.hpp).
 #include <cstdint>
 #include <functional>
 #include <string>
 
-#include "scene/mesh.hpp"
+#include "scene/mesh_material.hpp"
 
 namespace raystep {
 
@@ -20,9 +21,10 @@ constexpr int64_t kImportMemoryBytes = int64_t{12} << 30;  // 12 GiB
 
 // `import` runs in the child. Throws InputError naming `path` when the child throws one, dies
 // (a signal), runs out of its memory, does not finish in time, or Ctrl-C is pressed (found
-// "interrupted"; the command line then exits with 130).
-Mesh run_sandboxed(const std::string& path, const std::function<Mesh()>& import,
-                   int timeout_seconds = kImportTimeoutSeconds,
-                   int64_t memory_bytes = kImportMemoryBytes);
+// "interrupted"; the command line then exits with 130), or when what it sends is not a sound
+// mesh (counts beyond the limits, indices outside the arrays).
+ImportedMesh run_sandboxed(const std::string& path, const std::function<ImportedMesh()>& import,
+                           int timeout_seconds = kImportTimeoutSeconds,
+                           int64_t memory_bytes = kImportMemoryBytes);
 
 }  // namespace raystep

@@ -264,9 +264,9 @@ DispersionDescription read_dispersion(const JsonReader& r, const ObjectDescripti
     std::snprintf(buffer, sizeof buffer, "%.6g", x);
     return std::string(buffer);
   };
-  if (o.refraction_index > kMetalIndex) {
+  if (o.index() > kMetalIndex) {
     r.fail("no dispersion on a metal (refraction_index above 10000)",
-           "refraction_index " + number(o.refraction_index));
+           "refraction_index " + number(o.index()));
   }
   ObjectDescription anchored = o;
   anchored.dispersion = d;
@@ -299,9 +299,12 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   } else {
     o.geometry = read_shape(r.at("shape"));
   }
-  const JsonReader mat = r.at("material");
-  o.material = mat.non_empty_string();
-  if (!materials.count(o.material)) mat.fail("the name of a material in /materials");
+  // A mesh file may go without "material": its own materials are used then (build_scene).
+  if (r.has("material") || !std::holds_alternative<MeshFile>(o.geometry)) {
+    const JsonReader mat = r.at("material");
+    o.material = mat.non_empty_string();
+    if (!materials.count(o.material)) mat.fail("the name of a material in /materials");
+  }
   auto check_name = [&](const JsonReader& at, const std::string& name) {
     if (!materials.count(name))
       at.fail("the name of a material in /materials", "\"" + excerpt(name) + "\"");
@@ -541,10 +544,11 @@ std::string scene_description_to_json(const SceneDescription& s) {
     if (const auto* f = std::get_if<MeshFile>(&o.geometry)) j["mesh"] = {{"file", f->path}};
     if (const auto* m = std::get_if<InlineMesh>(&o.geometry)) j["mesh"] = write_inline(*m);
     if (const auto* sh = std::get_if<Shape>(&o.geometry)) j["shape"] = write_shape(*sh);
-    j["material"] = o.material;
+    if (!o.material.empty()) j["material"] = o.material;
     if (o.smooth) j["smooth"] = *o.smooth;
     if (!o.transform.empty()) j["transform"] = write_transform(o.transform);
-    j["refraction_index"] = o.refraction_index;
+    // Unwritten only where "none" means something else than 1: the mesh file's own IOR.
+    if (o.refraction_index || !o.uses_mesh_materials()) j["refraction_index"] = o.index();
     j["attenuation"] = o.attenuation;
     if (o.dispersion) {
       const bool abbe = o.dispersion->kind == DispersionDescription::Kind::abbe;

@@ -33,7 +33,7 @@ TEST(mesh_import, every_named_format_gives_the_tetrahedron) {
     SCOPED_TRACE(ext);
     const std::string path = dir + "/tetra" + ext;
     std::ofstream(path) << text;
-    const Mesh m = import_mesh(path, 1000);
+    const Mesh m = import_mesh(path, 1000).mesh;
     EXPECT_EQ(m.triangles.size(), 4u);
     EXPECT_GE(m.vertices.size(), 4u);
     double volume = 0;  // signed volume by the divergence theorem: 1/6 for outward winding
@@ -46,16 +46,16 @@ TEST(mesh_import, every_named_format_gives_the_tetrahedron) {
 }
 
 TEST(mesh_import, three_ds_and_the_bunny) {
-  const Mesh cube = import_mesh("/usr/share/glmark2/models/cube.3ds", 1000000);
+  const Mesh cube = import_mesh("/usr/share/glmark2/models/cube.3ds", 1000000).mesh;
   EXPECT_EQ(cube.triangles.size(), 12u);
-  const Mesh bunny = import_mesh("/usr/share/glmark2/models/bunny.obj", 1000000);
+  const Mesh bunny = import_mesh("/usr/share/glmark2/models/bunny.obj", 1000000).mesh;
   EXPECT_EQ(bunny.triangles.size(), 69666u);
   EXPECT_FALSE(bunny.has_normals);  // the file has none: the scene builder computes them
 }
 
 TEST(mesh_import, sandbox_and_in_process_agree) {
-  const Mesh a = import_mesh("/usr/share/glmark2/models/cube.3ds", 1000);
-  const Mesh b = import_mesh_in_process("/usr/share/glmark2/models/cube.3ds", 1000);
+  const Mesh a = import_mesh("/usr/share/glmark2/models/cube.3ds", 1000).mesh;
+  const Mesh b = import_mesh_in_process("/usr/share/glmark2/models/cube.3ds", 1000).mesh;
   ASSERT_EQ(a.vertices.size(), b.vertices.size());
   ASSERT_EQ(a.triangles, b.triangles);
   for (size_t i = 0; i < a.vertices.size(); ++i) EXPECT_EQ(a.vertices[i].position, b.vertices[i].position);

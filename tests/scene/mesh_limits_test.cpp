@@ -128,7 +128,8 @@ TEST(mesh_limits, binary_stl_count_is_read_from_its_header) {
 TEST(mesh_limits, repeated_corners_are_joined) {
   // Two triangles of an OBJ share an edge: assimp gives six corners, the mesh keeps four.
   const Mesh m =
-      import_mesh_in_process(write_file("quad.obj", std::string(kQuad) + "f 1 2 3\nf 1 3 4\n"), 10);
+      import_mesh_in_process(write_file("quad.obj", std::string(kQuad) + "f 1 2 3\nf 1 3 4\n"), 10)
+          .mesh;
   EXPECT_EQ(m.vertices.size(), 4u);
   ASSERT_EQ(m.triangles.size(), 2u);
   EXPECT_EQ(m.triangles[0][0], m.triangles[1][0]);
@@ -140,7 +141,7 @@ TEST(mesh_limits, a_material_library_that_is_a_fifo_is_not_waited_for) {
   ASSERT_EQ(::mkfifo((dir + "/m.mtl").c_str(), 0600), 0);
   std::ofstream(dir + "/m.obj") << "mtllib m.mtl\n" << kQuad << "f 1 2 3\n";
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(import_mesh(dir + "/m.obj", 10, 20).triangles.size(), 1u);
+  EXPECT_EQ(import_mesh(dir + "/m.obj", 10, 20).mesh.triangles.size(), 1u);
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
@@ -152,7 +153,7 @@ TEST(mesh_limits, the_importer_has_a_memory_limit_it_names) {
         "huge.obj",
         [] {
           std::vector<char> waste(size_t{1} << 30, 1);  // 1 GiB, above the 64 MiB given
-          return Mesh{};
+          return ImportedMesh{};
         },
         20, int64_t{64} << 20);
     FAIL() << "no limit";
@@ -175,7 +176,7 @@ TEST(mesh_limits, ctrl_c_stops_the_importer_at_once) {
               "slow.obj",
               [] {
                 std::this_thread::sleep_for(std::chrono::seconds(30));
-                return Mesh{};
+                return ImportedMesh{};
               },
               60);
         } catch (const InputError& e) {

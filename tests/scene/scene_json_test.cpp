@@ -85,7 +85,7 @@ TEST(SceneJson, LessonSceneLoadsWhatTheFileSays) {
   EXPECT_EQ(ball.center, Vec3(-0.9, 0.6, 0));
   EXPECT_EQ(ball.radius, 0.6);
   EXPECT_EQ(ball.subdivisions, 2);
-  EXPECT_EQ(d.objects[1].refraction_index, 1.0);
+  EXPECT_EQ(d.objects[1].index(), 1.0);  // not given: 1
 
   const auto& crate = d.objects[2];
   const auto& box = std::get<BoxShape>(std::get<Shape>(crate.geometry));
