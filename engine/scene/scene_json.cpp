@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/did_you_mean.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_text_check.hpp"
@@ -77,11 +78,38 @@ CameraDescription read_camera(const JsonReader& r) {
   return c;
 }
 
+// The light type a name that is none most likely means: a slip of ours ("spto"), or another
+// program's name ("point" is what POV-Ray, pbrt, Mitsuba and glTF call an omni light).
+std::optional<std::string> meant_light_type(const std::string& written) {
+  static const std::vector<std::pair<std::string, std::string>> kOtherNames = {
+      {"point", "omni"},
+      {"pointlight", "omni"},
+      {"omnidirectional", "omni"},
+      {"spotlight", "spot"}};
+  std::vector<std::string> candidates = light_type_names();
+  for (const auto& [other, ours] : kOtherNames) {
+    if (edit_distance(written, other) == 0) return ours;
+    candidates.push_back(other);
+  }
+  const auto nearest = did_you_mean(written, candidates);
+  if (!nearest) return std::nullopt;
+  for (const auto& [other, ours] : kOtherNames) {
+    if (*nearest == other) return ours;
+  }
+  return nearest;
+}
+
 LightDescription read_light(const JsonReader& r) {
   LightDescription d;
   if (auto n = r.get("name")) d.name = n->string();
   const auto type = parse_light_type(r.at("type").string());
-  if (!type) r.at("type").fail(quoted_alternatives(light_type_names()));
+  if (!type) {
+    const JsonReader written = r.at("type");
+    const auto meant = meant_light_type(written.string());
+    written.fail(
+        quoted_alternatives(light_type_names()),
+        describe_json(written.json()) + (meant ? "; did you mean \"" + *meant + "\"?" : ""));
+  }
   Light& l = d.light;
   l.type = *type;
   // An omni light has no direction or cone: such fields would be silently dropped, so warn.
@@ -361,8 +389,9 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
   }
   const JsonReader root(doc, "", file, warnings);
   if (!doc.is_object()) root.fail("a JSON object (a scene)");
-  root.warn_unknown({"format", "version", "camera", "background", "ambient", "lights", "materials",
-                     "objects", "scene_move"});
+  // "$schema" names the JSON Schema an editor checks the file against (docs/scene.schema.json).
+  root.warn_unknown({"$schema", "format", "version", "camera", "background", "ambient", "lights",
+                     "materials", "objects", "scene_move"});
   if (auto f = root.get("format"); f && f->string() != "raystep-scene") {
     f->fail("\"raystep-scene\"");
   }
