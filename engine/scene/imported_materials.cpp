@@ -4,7 +4,6 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <new>
 
 #include "core/error.hpp"
@@ -37,8 +36,8 @@ Image read_texture(const std::string& file, const std::string& mesh_path, const 
   }
 }
 
-// The extension the mipmap filter needs to pick the reader: from the first bytes, as read_image
-// recognises them, or from assimp's hint.
+// An extension for the temporary file, for whoever looks at it: from the first bytes, as
+// read_image recognises them, or from assimp's hint.
 std::string extension_of(const EmbeddedTexture& t) {
   const auto& b = t.bytes;
   if (b.size() >= 4 && b[0] == 0x89 && b[1] == 'P' && b[2] == 'N' && b[3] == 'G') return "png";
@@ -50,28 +49,27 @@ std::string extension_of(const EmbeddedTexture& t) {
   return plain ? t.format_hint : "img";
 }
 
-// The texture stored inside the mesh file, in a temporary file of the system's temporary
-// folder; it is removed when the last copy of the scene goes (or, after a crash, by the next
-// run that imports the same mesh: core/temp_file.hpp).
+// The texture stored inside the mesh file, decoded from a temporary file of the system's
+// temporary folder (read_image reads files), which is gone once it is read. Its name in
+// messages and ray trees is the mesh file's, with the texture's number.
 Texture embedded_texture(const EmbeddedTexture& t, int number, const std::string& mesh_path,
-                         const std::string& place, Scene& scene) {
+                         const std::string& place) {
   const std::string name = "raystep-" + fs::path(mesh_path).stem().string() + "-texture-" +
                            std::to_string(number) + "." + extension_of(t);
-  auto file = std::make_shared<TempFile>((fs::temp_directory_path() / name).string());
+  const TempFile file((fs::temp_directory_path() / name).string());  // never committed
   {
-    std::ofstream out(file->path(), std::ios::binary);
+    std::ofstream out(file.path(), std::ios::binary);
     out.write(reinterpret_cast<const char*>(t.bytes.data()), std::streamsize(t.bytes.size()));
     if (!out.flush()) {
       throw InputError(mesh_path, place, "room in the temporary folder for its embedded texture",
-                       "an error while writing " + as_quoted(file->path()));
+                       "an error while writing " + as_quoted(file.path()));
     }
   }
   Texture texture;
-  texture.path = file->path();
-  texture.image = read_texture(file->path(), mesh_path, place,
+  texture.path = mesh_path + " (embedded texture " + std::to_string(number) + ")";
+  texture.image = read_texture(file.path(), mesh_path, place,
                                "the embedded texture " + std::to_string(number) + " (" +
                                    std::to_string(t.bytes.size()) + " bytes)");
-  scene.temporary_files.push_back(std::move(file));
   return texture;
 }
 
@@ -99,7 +97,7 @@ std::vector<uint32_t> add_imported_materials(const ImportedMesh& imported,
       auto it = embedded.find(mm.embedded_texture);
       if (it == embedded.end()) {
         scene.textures.push_back(embedded_texture(imported.textures[mm.embedded_texture],
-                                                  mm.embedded_texture, mesh_path, place, scene));
+                                                  mm.embedded_texture, mesh_path, place));
         it = embedded.emplace(mm.embedded_texture, int(scene.textures.size() - 1)).first;
       }
       m.texture = it->second;

@@ -2,8 +2,8 @@
 // A mesh file's own materials, put into the scene the tracer sees (build_scene): each becomes a
 // Material of Scene::materials, and its texture an entry of Scene::textures. A texture the file
 // names is resolved relative to the mesh file's folder; one stored inside the file (a .glb's, a
-// data URI's) is written to a temporary file, which lives as long as the scene, and both are
-// decoded by read_image with the limits of any texture (docs/scene-format.md, "Limits").
+// data URI's) is written to a temporary file and read back; both are decoded by read_image with
+// the limits of any texture (docs/scene-format.md, "Limits").
 #include <map>
 #include <optional>
 #include <string>

@@ -2,7 +2,6 @@
 // The scene the tracer sees: every object's triangles placed in world space, sharing one
 // vertex array, with the materials, lights, camera, background and ambient light Ia.
 // It is built from a SceneDescription (scene/description.hpp) by build_scene().
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,11 +35,11 @@ struct Object {
   }
 };
 
-class TempFile;
-
 struct Texture {
-  std::string path;  // resolved file path (the mipmap filter reads it through OpenImageIO)
-  Image image;       // the texels, for the nearest-texel filter
+  // The resolved file path, for messages and ray trees; for a texture stored inside a mesh
+  // file, "MESH (embedded texture N)".
+  std::string path;
+  Image image;  // the texels, for the nearest-texel filter
 };
 
 struct Scene {
@@ -50,9 +49,6 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Material> materials;
   std::vector<Texture> textures;
-  // The files of the textures stored inside mesh files (a .glb's), written out because the
-  // mipmap filter opens textures by name: removed when the scene and its copies are gone.
-  std::vector<std::shared_ptr<const TempFile>> temporary_files;
   std::vector<Object> objects;
   std::vector<Vertex> vertices;
   // Empty, or one per vertex: the colours of mesh files that have them (a PLY's, say), which
