@@ -41,7 +41,7 @@ Users users_of(const SceneDescription& scene, const std::string& material) {
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectDescription& o = scene.objects[i];
     if (!uses(o, material)) continue;
-    (o.refraction_index > kMetalIndex ? u.metals : u.clear).push_back(object_name(o, i));
+    (o.index() > kMetalIndex ? u.metals : u.clear).push_back(object_name(o, i));
   }
   return u;
 }
