@@ -81,7 +81,8 @@ std::string unexpected_words(const CLI::App& app, const std::string& program) {
   std::vector<std::string> extras = where.remaining();
   if (extras.empty()) extras = app.remaining();
   // No command chosen and the first word none: that word is the mistake ("raystep rendr").
-  if (&where == &app && !extras.empty() && extras.front()[0] != '-') {
+  if (&where == &app && !command_names(app).empty() && !extras.empty() &&
+      extras.front()[0] != '-') {
     return message(excerpt(extras.front()), "a command (" + joined(command_names(app)) + ")",
                    "\"" + excerpt(extras.front()) + "\"") +
            suggestion(did_you_mean(extras.front(), command_names(app)));
@@ -93,7 +94,7 @@ std::string unexpected_words(const CLI::App& app, const std::string& program) {
     return message("", "the arguments " + name_of(where, program) + " takes", "others");
   }
   return message(excerpt(extras.front()),
-                 "no more arguments (" + name_of(where, program) + " takes one scene file)",
+                 "no more arguments (" + name_of(where, program) + " --help lists what it takes)",
                  "\"" + excerpt(extras.front()) + "\"");
 }
 
@@ -156,7 +157,7 @@ std::string command_line_error(const CLI::ParseError& error, const CLI::App& app
   const std::string what = error.what();
   if (dynamic_cast<const CLI::ExtrasError*>(&error)) return unexpected_words(app, program);
   if (dynamic_cast<const CLI::RequiredError*>(&error)) {
-    if (app.get_subcommands().empty()) {
+    if (what.rfind("A subcommand", 0) == 0 && app.get_subcommands().empty()) {
       // No command, or a word that is none: "raystep rendr scene.json".
       if (!app.remaining().empty()) return unexpected_words(app, program);
       return message(

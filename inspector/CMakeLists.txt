@@ -18,7 +18,9 @@ target_link_libraries(raystep_inspect_lib PUBLIC raystep::engine ${VTK_LIBRARIES
 vtk_module_autoinit(TARGETS raystep_inspect_lib MODULES ${VTK_LIBRARIES})
 
 add_executable(raystep-inspect main.cpp display.cpp)
-target_link_libraries(raystep-inspect PRIVATE raystep_inspect_lib CLI11::CLI11 X11::X11)
+# raystep_cli for its parse-error messages (cli/command_line_errors.hpp) alone: the linker takes
+# only the objects used from the static library.
+target_link_libraries(raystep-inspect PRIVATE raystep_inspect_lib raystep_cli CLI11::CLI11 X11::X11)
 vtk_module_autoinit(TARGETS raystep-inspect MODULES ${VTK_LIBRARIES})
 
 if(RAYSTEP_BUILD_TESTS)

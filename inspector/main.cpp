@@ -4,8 +4,9 @@
 // another pixel. Headless: --screenshot and --export-vtp. With --compare, a second tree of the
 // same pixel (the student's) is drawn over the first in its own style.
 
-#include <CLI/CLI.hpp>
 #include <vtkVersionMacros.h>
+
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <string_view>
 #include <tuple>
 
+#include "command_line_errors.hpp"
 #include "core/error.hpp"
 #include "core/output_target.hpp"
 #include "core/version.hpp"
@@ -119,7 +121,7 @@ int run(const Args& a) {
   }
   o.width = static_cast<int>(w);
   o.height = static_cast<int>(h);
-  o.view = *value_in(kViewPresetNames, a.view);  // CLI::IsMember has checked the names
+  o.view = *value_in(kViewPresetNames, a.view);  // one_of has checked the names
   o.opacity = a.opacity;
   o.spheres = *value_in(kSphereModeNames, a.spheres);
   o.sphere_level = a.sphere_level;
@@ -251,7 +253,7 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot", a.screenshot, "Render to this PNG without a window and exit");
   app.add_option("--size", a.size, "Window or screenshot size WxH")->capture_default_str();
   app.add_option("--view", a.view, "Camera preset")
-      ->check(CLI::IsMember(names_in(kViewPresetNames)))
+      ->check(cli::one_of(names_in(kViewPresetNames)))
       ->capture_default_str();
   app.add_option("--export-vtp", a.export_vtp,
                  "Write rays, hits, spheres, meshes, camera, lights as .vtp files here");
@@ -260,7 +262,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--spheres", a.spheres,
                  "Bounding spheres: tested (by the rays shown), all (one level), none")
-      ->check(CLI::IsMember(names_in(kSphereModeNames)))
+      ->check(cli::one_of(names_in(kSphereModeNames)))
       ->capture_default_str();
   app.add_option("--sphere-level", a.sphere_level,
                  "The sphere tree's level shown with --spheres all")
@@ -273,7 +275,7 @@ int main(int argc, char** argv) {
   app.add_option("--generation", a.generation, "Show only rays of this generation")
       ->check(CLI::Range(0, 1000));
   app.add_option("--kind", a.kind, "Show only rays of this kind")
-      ->check(CLI::IsMember(kind_choices()))
+      ->check(cli::one_of(kind_choices()))
       ->capture_default_str();
   app.add_option("--compare", a.compare,
                  "A second ray tree of the same pixel (yours), drawn over the first, dashed");
@@ -293,9 +295,12 @@ int main(int argc, char** argv) {
       ->group("");
   try {
     app.parse(argc, argv);
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    // In the words of raystep's errors, with a did-you-mean (cli/command_line_errors.hpp).
+    std::cerr << "error: " << cli::command_line_error(e, app, "raystep-inspect") << "\n";
+    return kExitBadInput;
   }
   try {
     return run(a);

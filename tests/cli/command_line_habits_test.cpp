@@ -91,6 +91,27 @@ TEST(command_line_habits, parse_errors_read_like_the_others_and_suggest_what_was
   EXPECT_EQ(far.output.find("did you mean"), std::string::npos) << far.output;
 }
 
+// raystep-inspect's options are parsed the same way (no display is needed to refuse them).
+TEST(command_line_habits, the_inspector_reads_its_mistakes_the_same_way) {
+  if (!std::filesystem::exists(test::bin_path("raystep-inspect"))) GTEST_SKIP() << "not built";
+  const std::string inspect = shell_quote(test::bin_path("raystep-inspect"));
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {inspect, "error: command line: at tree: expected a tree file, found none"},
+      {inspect + " t.json --veiw top", "at --veiw: expected an option of raystep-inspect"},
+      {inspect + " t.json --veiw top", "did you mean --view?"},
+      {inspect + " t.json --view tpo",
+       "at --view: expected one of camera, top, side, fit, found \"tpo\"; did you mean top?"},
+      {inspect + " t.json --spheres al", "did you mean all?"},
+      {inspect + " t.json --kind shadows", "did you mean shadow?"},
+  };
+  for (const auto& [command, words] : cases) {
+    const auto r = test::run_command(command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+    EXPECT_NE(r.output.find(words), std::string::npos) << command << "\n" << r.output;
+    EXPECT_EQ(r.output.find("Run with --help"), std::string::npos) << r.output;
+  }
+}
+
 TEST(command_line_habits, one_of_accepts_its_names_and_suggests_the_nearest) {
   const CLI::Validator v = cli::one_of({"nearest", "mipmap"});
   std::string good = "mipmap", typo = "mimpap", far = "bilinear";
