@@ -4,16 +4,11 @@
 
 #include "core/did_you_mean.hpp"
 #include "core/error.hpp"
+#include "core/named_values.hpp"  // joined
 
 namespace raystep::cli {
 
 namespace {
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 std::string suggestion(const std::optional<std::string>& meant) {
   return meant ? "; did you mean " + *meant + "?" : "";
