@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
-#include <numbers>
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -151,7 +151,8 @@ Scene small_bunny_scene(int width, int height, size_t target) {
     std::set<std::array<std::array<int, 3>, 3>> seen;
     std::vector<std::array<Vec3, 3>> tris;
     for (uint32_t t = 0; t < full.triangles.size(); ++t) {
-      std::array<std::array<int, 3>, 3> k{key(full.vertex(t, 0)), key(full.vertex(t, 1)), key(full.vertex(t, 2))};
+      std::array<std::array<int, 3>, 3> k{key(full.vertex(t, 0)), key(full.vertex(t, 1)),
+                                          key(full.vertex(t, 2))};
       if (k[0] == k[1] || k[1] == k[2] || k[0] == k[2]) continue;
       auto sorted = k;
       std::sort(sorted.begin(), sorted.end());
@@ -167,8 +168,8 @@ Scene small_bunny_scene(int width, int height, size_t target) {
     const int m = (a + b) / 2;
     (simplify(m).size() < target ? a : b) = m;
   }
-  Scene s = triangle_soup_scene(simplify(b), full.camera.position, full.camera.position + full.camera.forward,
-                                width, height);
+  Scene s = triangle_soup_scene(simplify(b), full.camera.position,
+                                full.camera.position + full.camera.forward, width, height);
   s.camera = full.camera;
   s.lights = full.lights;
   return s;
@@ -180,8 +181,8 @@ Scene sphere_scene(int levels, int width, int height) {
   return one_object_scene("ball", Shape{shape}, width, height);
 }
 
-Scene triangle_soup_scene(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& eye, const Vec3& target,
-                          int width, int height) {
+Scene triangle_soup_scene(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& eye,
+                          const Vec3& target, int width, int height) {
   Scene s;
   s.camera.width = width;
   s.camera.height = height;
@@ -268,7 +269,8 @@ std::vector<RayQuery> incoherent_queries(const Scene& scene, const Accelerator& 
   return out;
 }
 
-BatchResult run_nearest(const Accelerator& accel, const std::vector<RayQuery>& queries, size_t stride) {
+BatchResult run_nearest(const Accelerator& accel, const std::vector<RayQuery>& queries,
+                        size_t stride) {
   BatchResult r;
   const double start = now();
   for (size_t i = 0; i < queries.size(); i += stride) {
@@ -278,7 +280,8 @@ BatchResult run_nearest(const Accelerator& accel, const std::vector<RayQuery>& q
   return r;
 }
 
-Csv::Csv(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {
+Csv::Csv(const std::string& path, const std::vector<std::string>& header)
+    : path_(path), out_(path) {
   row(header);
 }
 

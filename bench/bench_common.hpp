@@ -6,13 +6,12 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "accel/accelerator.hpp"
 #include "accel/accel_kind.hpp"
+#include "accel/accelerator.hpp"
 #include "render/options.hpp"
 #include "scene/scene.hpp"
 
@@ -51,8 +50,8 @@ Scene small_bunny_scene(int width, int height, size_t target);
 
 // A scene of unconnected triangles (each its own three vertices), one diffuse material, one
 // omni light, the camera at `eye` looking at `target`.
-Scene triangle_soup_scene(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& eye, const Vec3& target,
-                          int width, int height);
+Scene triangle_soup_scene(const std::vector<std::array<Vec3, 3>>& tris, const Vec3& eye,
+                          const Vec3& target, int width, int height);
 
 // A subdivided icosahedron of radius 1 (20 * 4^levels triangles) at the origin, framed.
 Scene sphere_scene(int levels, int width, int height);

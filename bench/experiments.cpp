@@ -143,13 +143,15 @@ Scene lumpy_ball(int width, int height) {
   const int segments = 200, bands = 101;  // 2 * 200 * (101 - 1) = 40,000 triangles
   std::vector<Vec3> p;
   auto radius = [](double theta, double phi) {
-    return 1.0 + 0.08 * std::sin(5 * theta) * std::cos(7 * phi) + 0.04 * std::sin(13 * phi + 2 * theta);
+    return 1.0 + 0.08 * std::sin(5 * theta) * std::cos(7 * phi) +
+           0.04 * std::sin(13 * phi + 2 * theta);
   };
   auto point = [&](int band, int seg) {
     const double theta = std::numbers::pi * band / bands;  // 0 at the north pole
     const double phi = 2 * std::numbers::pi * seg / segments;
     const double r = radius(theta, phi);
-    return Vec3(r * std::sin(theta) * std::cos(phi), r * std::cos(theta), r * std::sin(theta) * std::sin(phi));
+    return Vec3(r * std::sin(theta) * std::cos(phi), r * std::cos(theta),
+                r * std::sin(theta) * std::sin(phi));
   };
   std::vector<std::array<Vec3, 3>> tris;
   const Vec3 north = point(0, 0), south = point(bands, 0);
@@ -167,7 +169,10 @@ Scene lumpy_ball(int width, int height) {
   return triangle_soup_scene(tris, Vec3(0, 0, 4), Vec3(0), width, height);
 }
 
-std::string experiment_header() { return "accel,x,triangles,build_s,render_s,rays,mrays_per_s,covered,nodes_per_ray,triangles_per_ray"; }
+std::string experiment_header() {
+  return "accel,x,triangles,build_s,render_s,rays,mrays_per_s,covered,nodes_per_ray,triangles_per_"
+         "ray";
+}
 
 struct Runner {
   const Options& opt;
@@ -175,17 +180,21 @@ struct Runner {
   Json summary = Json::object();
 
   void row(Csv& csv, const std::string& accel, double x, size_t tris, const Point& p) {
-    csv.row({accel, fmt(x, 6), std::to_string(tris), fmt(p.build), fmt(p.render), std::to_string(p.rays),
-             fmt(p.rays / std::max(1e-9, p.render) / 1e6), fmt(p.covered), fmt(p.nodes_per_ray),
-             fmt(p.tris_per_ray)});
-    std::printf("    %-17s x=%-9s %8zu tris  build %7.3f s  render %8.3f s  covered %5.1f%%  %.1f nodes/ray\n",
-                accel.c_str(), fmt(x, 4).c_str(), tris, p.build, p.render, 100 * p.covered, p.nodes_per_ray);
+    csv.row({accel, fmt(x, 6), std::to_string(tris), fmt(p.build), fmt(p.render),
+             std::to_string(p.rays), fmt(p.rays / std::max(1e-9, p.render) / 1e6), fmt(p.covered),
+             fmt(p.nodes_per_ray), fmt(p.tris_per_ray)});
+    std::printf(
+        "    %-17s x=%-9s %8zu tris  build %7.3f s  render %8.3f s  covered %5.1f%%  %.1f "
+        "nodes/ray\n",
+        accel.c_str(), fmt(x, 4).c_str(), tris, p.build, p.render, 100 * p.covered,
+        p.nodes_per_ray);
     std::fflush(stdout);
   }
 
   // Experiments 1 and 3: time against count.
   Json by_count(const std::string& file, const std::vector<size_t>& counts,
-                const std::function<std::vector<std::array<Vec3, 3>>(size_t)>& make, const Vec3& eye) {
+                const std::function<std::vector<std::array<Vec3, 3>>(size_t)>& make,
+                const Vec3& eye) {
     Csv csv(opt.out + "/" + file, {experiment_header()});
     std::map<std::string, bool> stopped;
     std::map<std::string, double> last;
@@ -220,13 +229,15 @@ int run_experiments(const Options& opt) {
   Runner run{opt, opt.quick ? 2.0 : 25.0};
   const bool all = opt.only.empty();
   Json summary;
-  std::cout << "experiments (SPEC 9): whole renders, 800x600, stage shadows, one light, one thread\n";
+  std::cout
+      << "experiments (SPEC 9): whole renders, 800x600, stage shadows, one light, one thread\n";
 
   if (all || opt.only == "1") {
     std::cout << "  test 1: sparse small triangles\n";
     std::vector<size_t> counts = {0, 10, 100, 1000, 3000, 10000, 30000, 100000, 300000, 1000000};
     if (opt.quick) counts = {0, 100, 1000, 10000};
-    Json j = run.by_count("experiment1.csv", counts, [](size_t n) { return sparse_small(n, 1); }, Vec3(0, 0, 3.2));
+    Json j = run.by_count(
+        "experiment1.csv", counts, [](size_t n) { return sparse_small(n, 1); }, Vec3(0, 0, 3.2));
     summary["test1"] = j;
   }
   if (all || opt.only == "2") {
@@ -245,7 +256,9 @@ int run_experiments(const Options& opt) {
         // Brute force: 40,000 tests per ray; at 1/10 of the pixels (80x60, same view), x100.
         const bool brute = s.kind == AccelKind::brute;
         if (brute && opt.quick) continue;
-        if (brute && d != distances.front() && d != distances[distances.size() / 2] && d != distances.back()) continue;
+        if (brute && d != distances.front() && d != distances[distances.size() / 2] &&
+            d != distances.back())
+          continue;
         Point p = measure(ball, s, brute ? 10 : 1);
         p.covered = covered;
         run.row(csv, s.name + (brute ? "_80x60_x100" : ""), covered, ball.triangles.size(), p);
@@ -277,7 +290,8 @@ int run_experiments(const Options& opt) {
     std::cout << "  test 3: random large triangles\n";
     std::vector<size_t> counts = {10, 30, 100, 300, 1000, 3000, 10000, 30000, 100000};
     if (opt.quick) counts = {10, 100, 300};
-    Json j = run.by_count("experiment3.csv", counts, [](size_t n) { return random_large(n, 3); }, Vec3(0, 0, 4.2));
+    Json j = run.by_count(
+        "experiment3.csv", counts, [](size_t n) { return random_large(n, 3); }, Vec3(0, 0, 4.2));
     summary["test3"] = j;
   }
 
@@ -300,7 +314,8 @@ int run_experiments(const Options& opt) {
     summary["test3_over_test1"] = ratio;
   }
   summary["load_average_at_end"] = load_average();
-  summary["settings"] = "800x600, stage shadows, 1 omni light, diffuse, depth 5, 1 thread; build timed apart";
+  summary["settings"] =
+      "800x600, stage shadows, 1 omni light, diffuse, depth 5, 1 thread; build timed apart";
   // Merge with what other runs of single experiments recorded.
   Json merged = Json::object();
   {

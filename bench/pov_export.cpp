@@ -53,15 +53,18 @@ std::string texture_of(const Scene& scene, const Material& m, const Object& obje
   if (m.texture >= 0) {
     t += "uv_mapping pigment { image_map { png \"" + images.at(m.texture) + "\" interpolate 2 } } ";
   } else if (transparent) {
-    t += "pigment { rgbt <" + num(m.color.r) + ", " + num(m.color.g) + ", " + num(m.color.b) + ", " + num(part) + "> } ";
+    t += "pigment { rgbt <" + num(m.color.r) + ", " + num(m.color.g) + ", " + num(m.color.b) +
+         ", " + num(part) + "> } ";
   } else {
     t += "pigment { " + rgb(m.color) + " } ";
   }
   t += "finish { ambient " + num(m.ka) + " diffuse " + num(m.kd);
   if (m.ks > 0) t += " phong " + num(m.ks) + " phong_size " + num(m.phong);
   if (part > 0.0) {
-    if (metal) t += " reflection { " + num(part) + " }";
-    else t += " reflection { 0, " + num(part) + " fresnel on }";
+    if (metal)
+      t += " reflection { " + num(part) + " }";
+    else
+      t += " reflection { 0, " + num(part) + " fresnel on }";
   }
   t += " } }";
   (void)scene;
@@ -99,19 +102,23 @@ void write_object(std::ostream& out, const Scene& scene, const Object& object,
   }
   if (textured) {
     out << "  uv_vectors { " << order.size();
-    for (uint32_t v : order) out << ",\n    <" << num(scene.vertices[v].uv.x) << ", " << num(scene.vertices[v].uv.y) << ">";
+    for (uint32_t v : order)
+      out << ",\n    <" << num(scene.vertices[v].uv.x) << ", " << num(scene.vertices[v].uv.y)
+          << ">";
     out << "\n  }\n";
   }
   const bool list = materials.size() > 1;
   if (list) {
     out << "  texture_list { " << materials.size();
-    for (uint32_t m : materials) out << ",\n    " << texture_of(scene, scene.materials[m], object, images);
+    for (uint32_t m : materials)
+      out << ",\n    " << texture_of(scene, scene.materials[m], object, images);
     out << "\n  }\n";
   }
   out << "  face_indices { " << object.triangle_count;
   for (uint32_t t = object.first_triangle; t < object.first_triangle + object.triangle_count; ++t) {
     const auto& tri = scene.triangles[t];
-    out << ",\n    <" << local[tri.v[0]] << ", " << local[tri.v[1]] << ", " << local[tri.v[2]] << ">";
+    out << ",\n    <" << local[tri.v[0]] << ", " << local[tri.v[1]] << ", " << local[tri.v[2]]
+        << ">";
     if (list) out << ", " << material_slot[tri.material];
   }
   out << "\n  }\n";
@@ -119,7 +126,8 @@ void write_object(std::ostream& out, const Scene& scene, const Object& object,
   const double part = first.part();
   if (part > 0.0 && object.refraction_index <= kMetal) {
     out << "  interior { ior " << num(object.refraction_index);
-    if (object.attenuation > 0) out << " fade_distance " << num(1.0 / object.attenuation) << " fade_power 1001";
+    if (object.attenuation > 0)
+      out << " fade_distance " << num(1.0 / object.attenuation) << " fade_power 1001";
     out << " }\n";
   }
   out << "}\n\n";
@@ -149,20 +157,24 @@ int main(int argc, char** argv) {
     const Camera& c = scene.camera;
     const double screen_height = c.screen_width * c.height / c.width;
     out << "// Exported from " << argv[1] << " by raystep-pov-export: " << scene.triangles.size()
-        << " triangles. Render with: povray -D +Q8 -A +WT1 +W" << c.width << " +H" << c.height << "\n";
+        << " triangles. Render with: povray -D +Q8 -A +WT1 +W" << c.width << " +H" << c.height
+        << "\n";
     out << "#version 3.7;\n";
-    out << "global_settings { assumed_gamma 1.0 max_trace_level 5 ambient_light " << rgb(scene.ambient) << " }\n";
+    out << "global_settings { assumed_gamma 1.0 max_trace_level 5 ambient_light "
+        << rgb(scene.ambient) << " }\n";
     out << "background { " << rgb(scene.background) << " }\n";
     out << "camera {\n  perspective\n  location " << vec(c.position) << "\n  direction "
-        << vec(c.forward * c.screen_distance) << "\n  right " << vec(c.right() * c.screen_width) << "\n  up "
-        << vec(c.up * screen_height) << "\n}\n";
+        << vec(c.forward * c.screen_distance) << "\n  right " << vec(c.right() * c.screen_width)
+        << "\n  up " << vec(c.up * screen_height) << "\n}\n";
     for (const Light& l : scene.lights) {
       out << "light_source { " << vec(l.position) << " color " << rgb(l.intensity);
       if (l.type != LightType::omni) {
         const double deg = l.cone * 180.0 / 3.14159265358979323846;
         out << " spotlight point_at " << vec(l.position + l.direction);
-        if (l.type == LightType::spot) out << " radius " << num(deg) << " falloff " << num(deg) << " tightness 0";
-        else out << " radius 0 falloff " << num(deg) << " tightness 0";
+        if (l.type == LightType::spot)
+          out << " radius " << num(deg) << " falloff " << num(deg) << " tightness 0";
+        else
+          out << " radius 0 falloff " << num(deg) << " tightness 0";
       }
       out << " }\n";
     }

@@ -42,7 +42,8 @@ struct RunResult {
 };
 
 // Runs argv in `cwd` with stdout and stderr to a file; waits; reports wall time and peak RSS.
-RunResult run(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log) {
+RunResult run(const std::vector<std::string>& argv, const std::string& cwd,
+              const std::string& log) {
   RunResult r;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
@@ -89,14 +90,16 @@ bool on_path(const std::string& program) {
 // "rendered 800x600 in 1.23 s with bvh: ..." -> 1.23
 double raystep_seconds(const std::string& out) {
   std::smatch m;
-  if (std::regex_search(out, m, std::regex(R"(rendered \d+x\d+ in ([0-9.]+) s)"))) return std::stod(m[1]);
+  if (std::regex_search(out, m, std::regex(R"(rendered \d+x\d+ in ([0-9.]+) s)")))
+    return std::stod(m[1]);
   return NAN;
 }
 
 // POV-Ray's statistics: "Parse Time: ... (0.399 seconds)", "Trace Time: ... (1.549 seconds)".
 double pov_seconds(const std::string& out, const std::string& what) {
   std::smatch m;
-  if (std::regex_search(out, m, std::regex(what + R"( Time:[^(]*\(([0-9.]+) seconds\))"))) return std::stod(m[1]);
+  if (std::regex_search(out, m, std::regex(what + R"( Time:[^(]*\(([0-9.]+) seconds\))")))
+    return std::stod(m[1]);
   return NAN;
 }
 
@@ -120,7 +123,8 @@ int run_render(const Options& opt) {
   const std::string out = fs::absolute(opt.out).string();
   const int repeats = opt.quick ? 1 : 3;
   std::cout << "render: scenes/showcase.json 800x600, depth 5, shadows, no AA\n";
-  Csv csv(out + "/render.csv", {"program", "threads", "run", "wall_s", "render_s", "parse_s", "max_rss_mb"});
+  Csv csv(out + "/render.csv",
+          {"program", "threads", "run", "wall_s", "render_s", "parse_s", "max_rss_mb"});
 
   struct Best {
     double wall = INFINITY, render = INFINITY, parse = INFINITY, rss = 0;
@@ -129,12 +133,13 @@ int run_render(const Options& opt) {
   Best one, two;
   for (int i = 0; i < repeats; ++i) {
     for (int threads : {1, 2}) {
-      const RunResult r = run({opt.raystep, "render", scene, "-o", out + "/showcase-raystep.png", "--threads",
-                               std::to_string(threads)},
+      const RunResult r = run({opt.raystep, "render", scene, "-o", out + "/showcase-raystep.png",
+                               "--threads", std::to_string(threads)},
                               root, out + "/raystep.log");
       if (r.exit_code != 0) throw std::runtime_error("raystep failed:\n" + r.output);
       const double s = raystep_seconds(r.output);
-      csv.row({"raystep", std::to_string(threads), std::to_string(i), fmt(r.wall), fmt(s), "", fmt(r.max_rss_mb)});
+      csv.row({"raystep", std::to_string(threads), std::to_string(i), fmt(r.wall), fmt(s), "",
+               fmt(r.max_rss_mb)});
       Best& b = threads == 1 ? one : two;
       b.wall = std::min(b.wall, r.wall);
       b.render = std::min(b.render, s);
@@ -143,8 +148,8 @@ int run_render(const Options& opt) {
   }
   for (int threads : {1, 2}) {
     const Best& b = threads == 1 ? one : two;
-    std::printf("  raystep, %d thread%s: render %.3f s, whole run %.3f s, peak rss %.0f MB\n", threads,
-                threads > 1 ? "s" : "", b.render, b.wall, b.rss);
+    std::printf("  raystep, %d thread%s: render %.3f s, whole run %.3f s, peak rss %.0f MB\n",
+                threads, threads > 1 ? "s" : "", b.render, b.wall, b.rss);
   }
 
   Json j;
@@ -158,32 +163,39 @@ int run_render(const Options& opt) {
   j["raystep_peak_rss_mb"] = one.rss;
   j["speedup_2_threads"] = one.render / two.render;
   Json targets;
-  targets["speedup_2_threads"] = {{"measured", one.render / two.render}, {"target", 1.85},
+  targets["speedup_2_threads"] = {{"measured", one.render / two.render},
+                                  {"target", 1.85},
                                   {"met", one.render / two.render >= 1.85}};
 
   if (!on_path("povray")) {
     std::cout << "  povray is not installed: no comparison (apt-get install povray)\n";
     j["povray"] = nullptr;
   } else {
-    const RunResult e = run({opt.exporter, scene, out + "/showcase.pov"}, root, out + "/export.log");
+    const RunResult e =
+        run({opt.exporter, scene, out + "/showcase.pov"}, root, out + "/export.log");
     if (e.exit_code != 0) throw std::runtime_error("raystep-pov-export failed:\n" + e.output);
     Best pov;
     for (int i = 0; i < repeats; ++i) {
-      const RunResult r = run({"povray", "-D", "+Q8", "-A", "+WT1", "+W800", "+H600", "+Ishowcase.pov",
-                               "+Oshowcase-povray.png", "+FN8", "File_Gamma=1.0"},
+      const RunResult r = run({"povray", "-D", "+Q8", "-A", "+WT1", "+W800", "+H600",
+                               "+Ishowcase.pov", "+Oshowcase-povray.png", "+FN8", "File_Gamma=1.0"},
                               out, out + "/povray.log");
       if (r.exit_code != 0) throw std::runtime_error("povray failed:\n" + r.output);
       const double trace = pov_seconds(r.output, "Trace"), parse = pov_seconds(r.output, "Parse");
-      csv.row({"povray", "1", std::to_string(i), fmt(r.wall), fmt(trace), fmt(parse), fmt(r.max_rss_mb)});
+      csv.row({"povray", "1", std::to_string(i), fmt(r.wall), fmt(trace), fmt(parse),
+               fmt(r.max_rss_mb)});
       pov.wall = std::min(pov.wall, r.wall);
       pov.render = std::min(pov.render, trace);
       pov.parse = std::min(pov.parse, parse);
       pov.rss = std::max(pov.rss, r.max_rss_mb);
     }
-    std::printf("  povray, 1 thread: trace %.3f s, parse %.3f s, whole run %.3f s, peak rss %.0f MB\n", pov.render,
-                pov.parse, pov.wall, pov.rss);
-    const double diff = mean_abs_difference(out + "/showcase-raystep.png", out + "/showcase-povray.png");
-    j["povray_command"] = "povray -D +Q8 -A +WT1 +W800 +H600 +Ishowcase.pov +Oshowcase-povray.png +FN8 File_Gamma=1.0";
+    std::printf(
+        "  povray, 1 thread: trace %.3f s, parse %.3f s, whole run %.3f s, peak rss %.0f MB\n",
+        pov.render, pov.parse, pov.wall, pov.rss);
+    const double diff =
+        mean_abs_difference(out + "/showcase-raystep.png", out + "/showcase-povray.png");
+    j["povray_command"] =
+        "povray -D +Q8 -A +WT1 +W800 +H600 +Ishowcase.pov +Oshowcase-povray.png +FN8 "
+        "File_Gamma=1.0";
     j["povray_trace_s"] = pov.render;
     j["povray_parse_s"] = pov.parse;
     j["povray_wall_s"] = pov.wall;
@@ -191,12 +203,14 @@ int run_render(const Options& opt) {
     j["povray_over_raystep_render"] = pov.render / one.render;
     j["povray_over_raystep_wall"] = pov.wall / one.wall;
     j["mean_abs_pixel_difference"] = diff;
-    targets["faster_than_povray_render"] = {{"measured", pov.render / one.render}, {"target", 3.0},
+    targets["faster_than_povray_render"] = {{"measured", pov.render / one.render},
+                                            {"target", 3.0},
                                             {"met", pov.render / one.render >= 3.0}};
-    targets["faster_than_povray_wall"] = {{"measured", pov.wall / one.wall}, {"target", 3.0},
-                                          {"met", pov.wall / one.wall >= 3.0}};
-    std::printf("  povray trace / raystep render: %.2fx; whole runs: %.2fx; mean pixel difference %.3f\n",
-                pov.render / one.render, pov.wall / one.wall, diff);
+    targets["faster_than_povray_wall"] = {
+        {"measured", pov.wall / one.wall}, {"target", 3.0}, {"met", pov.wall / one.wall >= 3.0}};
+    std::printf(
+        "  povray trace / raystep render: %.2fx; whole runs: %.2fx; mean pixel difference %.3f\n",
+        pov.render / one.render, pov.wall / one.wall, diff);
   }
   std::printf("  raystep 2 threads vs 1: %.2fx\n", one.render / two.render);
 
@@ -220,14 +234,17 @@ int run_render(const Options& opt) {
       if (a.seconds < s1.seconds) s1 = a;
       if (b.seconds < s0.seconds) s0 = b;
     }
-    const double per_ray_smooth = s1.seconds / s1.counts.total(), per_ray_flat = s0.seconds / s0.counts.total();
+    const double per_ray_smooth = s1.seconds / s1.counts.total(),
+                 per_ray_flat = s0.seconds / s0.counts.total();
     j["phong_smooth_s"] = s1.seconds;
     j["phong_flat_s"] = s0.seconds;
     j["phong_cost_fraction"] = (s1.seconds - s0.seconds) / s1.seconds;
     j["phong_cost_fraction_per_ray"] = (per_ray_smooth - per_ray_flat) / per_ray_smooth;
-    std::printf("  Phong normal interpolation: smooth %.3f s, flat %.3f s: %.1f %% of the render (%.1f %% per ray)\n",
-                s1.seconds, s0.seconds, 100 * (s1.seconds - s0.seconds) / s1.seconds,
-                100 * (per_ray_smooth - per_ray_flat) / per_ray_smooth);
+    std::printf(
+        "  Phong normal interpolation: smooth %.3f s, flat %.3f s: %.1f %% of the render (%.1f %% "
+        "per ray)\n",
+        s1.seconds, s0.seconds, 100 * (s1.seconds - s0.seconds) / s1.seconds,
+        100 * (per_ray_smooth - per_ray_flat) / per_ray_smooth);
   }
   j["targets"] = targets;
   update_summary(out, "render", j);

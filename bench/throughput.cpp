@@ -86,8 +86,9 @@ int run_throughput(const Options& opt) {
   entries.push_back({"spheres_original", spheres_orig.get(), 1});
   entries.push_back({"brute", &brute, size_t(opt.quick ? 997 : 97)});
 
-  Csv csv(opt.out + "/throughput.csv", {"mesh", "triangles", "accel", "rays", "queries", "hits", "seconds",
-                                        "mrays_per_s", "ratio_vs_embree", "nodes_per_ray", "triangles_per_ray"});
+  Csv csv(opt.out + "/throughput.csv",
+          {"mesh", "triangles", "accel", "rays", "queries", "hits", "seconds", "mrays_per_s",
+           "ratio_vs_embree", "nodes_per_ray", "triangles_per_ray"});
   std::map<std::string, std::map<std::string, double>> mrays;  // [rays][accel]
   // Rounds: every accelerator once per round, the best of the rounds kept, so that a burst of
   // other work on the machine falls on all of them alike (brute force runs once).
@@ -110,12 +111,12 @@ int run_throughput(const Options& opt) {
       const double rate = count / b.seconds / 1e6;
       out[e.name] = rate;
       const double ratio = out.count("embree") ? rate / out["embree"] : 0.0;
-      csv.row({mesh, std::to_string(tris), e.name, kind, std::to_string(count), std::to_string(b.hits),
-               fmt(b.seconds), fmt(rate), fmt(ratio), fmt(double(b.counts.nodes) / count),
-               fmt(double(b.counts.triangles) / count)});
-      std::printf("  %-11s %-10s %-17s %8.3f Mrays/s  (%zu rays%s, %.2f s)%s\n", mesh.c_str(), kind.c_str(),
-                  e.name.c_str(), rate, count, e.stride > 1 ? ", sampled" : "", b.seconds,
-                  ratio > 0 ? ("  " + fmt(ratio, 3) + "x embree").c_str() : "");
+      csv.row({mesh, std::to_string(tris), e.name, kind, std::to_string(count),
+               std::to_string(b.hits), fmt(b.seconds), fmt(rate), fmt(ratio),
+               fmt(double(b.counts.nodes) / count), fmt(double(b.counts.triangles) / count)});
+      std::printf("  %-11s %-10s %-17s %8.3f Mrays/s  (%zu rays%s, %.2f s)%s\n", mesh.c_str(),
+                  kind.c_str(), e.name.c_str(), rate, count, e.stride > 1 ? ", sampled" : "",
+                  b.seconds, ratio > 0 ? ("  " + fmt(ratio, 3) + "x embree").c_str() : "");
     }
   };
   record("bunny", n, "primary", primary, entries, mrays["primary"]);
@@ -138,14 +139,17 @@ int run_throughput(const Options& opt) {
   const auto s_primary = primary_queries(small.camera);
   const auto s_incoherent = incoherent_queries(small, *s_bvh, s_primary, s_primary.size(), 7);
   std::map<std::string, std::map<std::string, double>> small_mrays;
-  record("small_bunny", small.triangles.size(), "primary", s_primary, small_entries, small_mrays["primary"]);
-  record("small_bunny", small.triangles.size(), "incoherent", s_incoherent, small_entries, small_mrays["incoherent"]);
+  record("small_bunny", small.triangles.size(), "primary", s_primary, small_entries,
+         small_mrays["primary"]);
+  record("small_bunny", small.triangles.size(), "incoherent", s_incoherent, small_entries,
+         small_mrays["incoherent"]);
 
   // BVH build speed on a scene of a million triangles, and Embree's for comparison.
   const size_t big_n = opt.quick ? 200000 : 1000000;
   double big_bvh_s = 0, big_embree_s = 0;
   {
-    Scene big = triangle_soup_scene(small_triangles(big_n, 3), Vec3(0, 0, 4), Vec3(0), width, height);
+    Scene big =
+        triangle_soup_scene(small_triangles(big_n, 3), Vec3(0, 0, 4), Vec3(0), width, height);
     big_bvh_s = best_of(opt.quick ? 1 : 2, [&] { Bvh b(big); });
     if (have_embree()) build_timed(AccelKind::embree, big, true, &big_embree_s);
   }
@@ -171,19 +175,25 @@ int run_throughput(const Options& opt) {
   if (embree) r_embree = render_rate(*embree);
   const double r_bvh_rate = r_bvh.counts.total() / r_bvh.seconds / 1e6;
   const double r_embree_rate = embree ? r_embree.counts.total() / r_embree.seconds / 1e6 : 0.0;
-  std::printf("  render (stage shadows, no observer, 1 thread): bvh %.3f Mrays/s (%.2f s), embree %.3f Mrays/s (%.2f s)\n",
-              r_bvh_rate, r_bvh.seconds, r_embree_rate, r_embree.seconds);
+  std::printf(
+      "  render (stage shadows, no observer, 1 thread): bvh %.3f Mrays/s (%.2f s), embree %.3f "
+      "Mrays/s (%.2f s)\n",
+      r_bvh_rate, r_bvh.seconds, r_embree_rate, r_embree.seconds);
 
   const double scene_b = double(scene_bytes(bunny)) / n;
   const double bvh_b = double(bstats.bytes) / n;
   const double bunny_build_rate = n / std::max(1e-9, bstats.build_seconds);
   const double big_build_rate = big_n / std::max(1e-9, big_bvh_s);
-  std::printf("  bvh build: bunny %.1f ms (%.2f M tris/s), %zu tris %.0f ms (%.2f M tris/s); embree %.0f ms\n",
-              bstats.build_seconds * 1e3, bunny_build_rate / 1e6, big_n, big_bvh_s * 1e3, big_build_rate / 1e6,
-              big_embree_s * 1e3);
-  std::printf("  memory: scene %.1f + bvh %.1f = %.1f bytes/triangle; rss +%.1f MB for the bvh; peak rss %.1f MB\n",
-              scene_b, bvh_b, scene_b + bvh_b, (double(rss_bvh) - double(rss_scene)) / 1e6,
-              peak_after_bvh / 1e6);
+  std::printf(
+      "  bvh build: bunny %.1f ms (%.2f M tris/s), %zu tris %.0f ms (%.2f M tris/s); embree %.0f "
+      "ms\n",
+      bstats.build_seconds * 1e3, bunny_build_rate / 1e6, big_n, big_bvh_s * 1e3,
+      big_build_rate / 1e6, big_embree_s * 1e3);
+  std::printf(
+      "  memory: scene %.1f + bvh %.1f = %.1f bytes/triangle; rss +%.1f MB for the bvh; peak rss "
+      "%.1f MB\n",
+      scene_b, bvh_b, scene_b + bvh_b, (double(rss_bvh) - double(rss_scene)) / 1e6,
+      peak_after_bvh / 1e6);
 
   // The summary object.
   Json j;
@@ -192,7 +202,8 @@ int run_throughput(const Options& opt) {
   j["image"] = std::to_string(width) + "x" + std::to_string(height);
   j["threads"] = 1;
   j["bunny_triangles"] = n;
-  j["brute_bunny_ray_sample"] = "every " + std::to_string(entries.back().stride) + "th primary/incoherent ray";
+  j["brute_bunny_ray_sample"] =
+      "every " + std::to_string(entries.back().stride) + "th primary/incoherent ray";
   for (const char* kind : {"primary", "incoherent"}) {
     Json m, ratio;
     for (const auto& [name, rate] : mrays[kind]) {
@@ -203,8 +214,10 @@ int run_throughput(const Options& opt) {
     j[std::string(kind) + "_vs_embree"] = ratio;
   }
   j["spheres_vs_brute_bunny_primary"] = mrays["primary"]["spheres"] / mrays["primary"]["brute"];
-  j["spheres_original_vs_brute_bunny_primary"] = mrays["primary"]["spheres_original"] / mrays["primary"]["brute"];
-  j["spheres_vs_brute_bunny_incoherent"] = mrays["incoherent"]["spheres"] / mrays["incoherent"]["brute"];
+  j["spheres_original_vs_brute_bunny_primary"] =
+      mrays["primary"]["spheres_original"] / mrays["primary"]["brute"];
+  j["spheres_vs_brute_bunny_incoherent"] =
+      mrays["incoherent"]["spheres"] / mrays["incoherent"]["brute"];
   {
     Json s;
     s["mesh"] = "the bunny simplified by vertex clustering";
@@ -214,11 +227,13 @@ int run_throughput(const Options& opt) {
       for (const auto& [name, rate] : small_mrays[kind]) m[name] = rate;
       s[std::string(kind) + "_mrays"] = m;
     }
-    s["spheres_vs_brute_primary"] = small_mrays["primary"]["spheres"] / small_mrays["primary"]["brute"];
+    s["spheres_vs_brute_primary"] =
+        small_mrays["primary"]["spheres"] / small_mrays["primary"]["brute"];
     s["bvh_vs_brute_primary"] = small_mrays["primary"]["bvh"] / small_mrays["primary"]["brute"];
     j["small_mesh"] = s;
   }
-  j["build_seconds"] = {{"bvh", bstats.build_seconds}, {"spheres", t_spheres}, {"embree", t_embree}};
+  j["build_seconds"] = {
+      {"bvh", bstats.build_seconds}, {"spheres", t_spheres}, {"embree", t_embree}};
   j["bvh"] = {{"nodes", bstats.nodes}, {"leaves", bstats.leaves}, {"depth", bstats.depth}};
   j["bvh_build_tris_per_s_bunny"] = bunny_build_rate;
   j["bvh_build_large_triangles"] = big_n;
@@ -238,13 +253,17 @@ int run_throughput(const Options& opt) {
                              {"embree_mrays", r_embree_rate},
                              {"rays", r_bvh.counts.total()}};
   auto target = [](double measured, double goal, bool at_least = true) {
-    return Json{{"measured", measured}, {"target", goal}, {"met", at_least ? measured >= goal : measured <= goal}};
+    return Json{{"measured", measured},
+                {"target", goal},
+                {"met", at_least ? measured >= goal : measured <= goal}};
   };
   Json targets;
   if (mrays["primary"].count("embree")) {
-    targets["bvh_vs_embree_primary"] = target(mrays["primary"]["bvh"] / mrays["primary"]["embree"], 0.7);
+    targets["bvh_vs_embree_primary"] =
+        target(mrays["primary"]["bvh"] / mrays["primary"]["embree"], 0.7);
   }
-  targets["spheres_vs_brute_bunny"] = target(mrays["primary"]["spheres"] / mrays["primary"]["brute"], 50.0);
+  targets["spheres_vs_brute_bunny"] =
+      target(mrays["primary"]["spheres"] / mrays["primary"]["brute"], 50.0);
   targets["bvh_build_tris_per_s"] = target(big_build_rate, 1e6);
   targets["scene_plus_bvh_bytes_per_triangle"] = target(scene_b + bvh_b, 200.0, false);
   j["targets"] = targets;
@@ -267,9 +286,10 @@ int run_probe(const std::string& accels, const std::string& kind, double seconds
     Scene big = triangle_soup_scene(small_triangles(n, 3), Vec3(0, 0, 4), Vec3(0), 800, 600);
     for (int i = 0; i < 3; ++i) {
       Bvh b(big, int(seconds));
-      std::printf("bvh build of %zu triangles, %d threads: %.1f ms (%.2f M/s), %zu nodes, sah %.1f\n", n,
-                  b.stats().build_threads, b.stats().build_seconds * 1e3, n / b.stats().build_seconds / 1e6,
-                  b.stats().nodes, b.stats().sah_cost);
+      std::printf(
+          "bvh build of %zu triangles, %d threads: %.1f ms (%.2f M/s), %zu nodes, sah %.1f\n", n,
+          b.stats().build_threads, b.stats().build_seconds * 1e3, n / b.stats().build_seconds / 1e6,
+          b.stats().nodes, b.stats().sah_cost);
     }
     return 0;
   }
@@ -282,14 +302,17 @@ int run_probe(const std::string& accels, const std::string& kind, double seconds
   }
   std::vector<std::unique_ptr<Accelerator>> list;
   for (const auto& accel : names) {
-    AccelKind k = accel == "embree" ? AccelKind::embree
+    AccelKind k = accel == "embree"                ? AccelKind::embree
                   : accel.rfind("spheres", 0) == 0 ? AccelKind::spheres
-                  : accel == "brute" ? AccelKind::brute : AccelKind::bvh;
+                  : accel == "brute"               ? AccelKind::brute
+                                                   : AccelKind::bvh;
     list.push_back(build_timed(k, bunny, accel != "spheres_original", nullptr));
   }
   auto helper = build_timed(AccelKind::bvh, bunny, true, nullptr);
   const auto primary = primary_queries(bunny.camera);
-  auto queries = kind != "incoherent" ? primary : incoherent_queries(bunny, *helper, primary, primary.size(), 7);
+  auto queries = kind != "incoherent"
+                     ? primary
+                     : incoherent_queries(bunny, *helper, primary, primary.size(), 7);
   if (kind == "away") {  // rays that miss everything: the fixed cost of a query
     for (auto& q : queries) q = make_query(q.ray.origin, -q.ray.direction, q.t_max);
   }
@@ -302,8 +325,8 @@ int run_probe(const std::string& accels, const std::string& kind, double seconds
     }
   }
   for (size_t i = 0; i < list.size(); ++i) {
-    std::printf("%s %s: %.3f Mrays/s (%.3fx %s)\n", names[i].c_str(), kind.c_str(), best[i], best[i] / best[0],
-                names[0].c_str());
+    std::printf("%s %s: %.3f Mrays/s (%.3fx %s)\n", names[i].c_str(), kind.c_str(), best[i],
+                best[i] / best[0], names[0].c_str());
   }
   return 0;
 }

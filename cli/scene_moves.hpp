@@ -11,12 +11,13 @@
 namespace raystep::cli {
 
 struct SceneMoves {
-  // Objects: applied in this order: scale, rotate about X, Y, Z (about the world origin), translate.
+  // Objects: applied in this order: scale, rotate about X, Y, Z (about the world origin),
+  // translate.
   std::vector<std::string> objects;
   double scale = 1.0;
   double rotate_x = 0, rotate_y = 0, rotate_z = 0;  // degrees
-  std::vector<double> translate;                   // x, y, z
-  bool move_lights = false;                        // move the lights with the objects
+  std::vector<double> translate;                    // x, y, z
+  bool move_lights = false;                         // move the lights with the objects
   // Camera: applied in this order: turns (right, up), roll, then moves.
   double turn_right = 0, turn_up = 0, roll = 0;  // degrees
   double move_right = 0, move_up = 0, move_forward = 0;

@@ -42,8 +42,8 @@
 
 #include "compare_layer.hpp"
 #include "core/error.hpp"
-#include "core/transfer_curve.hpp"
 #include "core/temp_file.hpp"
+#include "core/transfer_curve.hpp"
 #include "layers.hpp"
 #include "scene_link.hpp"
 

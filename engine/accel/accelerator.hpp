@@ -27,8 +27,8 @@ enum class TriangleTest {
 };
 
 struct RayQuery {
-  Ray ray;        // in world space, unit direction
-  Frame frame;    // the ray's own frame: frame.apply_point sends ray.origin to 0, ray.direction to +Z
+  Ray ray;      // in world space, unit direction
+  Frame frame;  // the ray's own frame: frame.apply_point sends ray.origin to 0, ray.direction to +Z
   double t_max = std::numeric_limits<double>::infinity();
 };
 

@@ -26,13 +26,15 @@ EmbreeAccelerator::EmbreeAccelerator(const Scene& scene) : state_(std::make_uniq
   rtcSetSceneBuildQuality(state_->scene, RTC_BUILD_QUALITY_HIGH);
   if (!scene.triangles.empty()) {
     RTCGeometry geom = rtcNewGeometry(state_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), scene.vertices.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                          scene.vertices.size()));
     for (size_t i = 0; i < scene.vertices.size(); ++i) {
       for (int k = 0; k < 3; ++k) v[3 * i + k] = static_cast<float>(scene.vertices[i].position[k]);
     }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), scene.triangles.size()));
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), scene.triangles.size()));
     for (size_t t = 0; t < scene.triangles.size(); ++t) {
       for (int k = 0; k < 3; ++k) idx[3 * t + k] = scene.triangles[t].v[k];
     }
@@ -58,8 +60,9 @@ void fill_ray(RTCRay& r, const RayQuery& q) {
   r.dir_y = float(q.ray.direction.y);
   r.dir_z = float(q.ray.direction.z);
   r.tnear = 0.0f;
-  r.tfar = q.t_max == std::numeric_limits<double>::infinity() ? std::numeric_limits<float>::infinity()
-                                                              : float(q.t_max);
+  r.tfar = q.t_max == std::numeric_limits<double>::infinity()
+               ? std::numeric_limits<float>::infinity()
+               : float(q.t_max);
   r.mask = 0xFFFFFFFF;
   r.flags = 0;
   r.time = 0.0f;
@@ -111,8 +114,9 @@ std::optional<Hit> EmbreeAccelerator::nearest(const RayQuery& query, TraversalCo
   return Hit{rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.primID};
 }
 
-void EmbreeAccelerator::all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,
-                                 TraversalCounts&, TraversalObserver*) const {
+void EmbreeAccelerator::all_hits(const RayQuery& query,
+                                 const std::function<bool(const Hit&)>& visit, TraversalCounts&,
+                                 TraversalObserver*) const {
   CollectContext ctx;
   rtcInitIntersectContext(&ctx.base);
   ctx.base.filter = collect;

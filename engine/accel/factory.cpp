@@ -19,18 +19,22 @@ bool have_embree() {
 #endif
 }
 
-std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scene, TriangleTest test,
-                                               bool nearest_first) {
+std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scene,
+                                               TriangleTest test, bool nearest_first) {
   switch (kind) {
     case AccelKind::automatic:
-    case AccelKind::brute: return std::make_unique<BruteForce>(scene, test);
-    case AccelKind::spheres: return std::make_unique<SphereTree>(scene, test, nearest_first);
-    case AccelKind::bvh: return std::make_unique<Bvh>(scene);
+    case AccelKind::brute:
+      return std::make_unique<BruteForce>(scene, test);
+    case AccelKind::spheres:
+      return std::make_unique<SphereTree>(scene, test, nearest_first);
+    case AccelKind::bvh:
+      return std::make_unique<Bvh>(scene);
     case AccelKind::embree:
 #ifdef RAYSTEP_HAVE_EMBREE
       return std::make_unique<EmbreeAccelerator>(scene);
 #else
-      throw std::runtime_error("this build of raystep has no Embree (install libembree-dev and rebuild)");
+      throw std::runtime_error(
+          "this build of raystep has no Embree (install libembree-dev and rebuild)");
 #endif
   }
   return nullptr;

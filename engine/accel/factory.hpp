@@ -2,15 +2,15 @@
 // Builds the accelerator of a given kind over a scene.
 #include <memory>
 
-#include "accel/accelerator.hpp"
 #include "accel/accel_kind.hpp"
+#include "accel/accelerator.hpp"
 
 namespace raystep {
 
 // `test` is the triangle test of the brute-force and sphere-tree searches (the BVH and Embree
 // have their own); `nearest_first` orders the sphere tree's children (lesson 7).
-std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scene, TriangleTest test,
-                                               bool nearest_first);
+std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scene,
+                                               TriangleTest test, bool nearest_first);
 
 // Whether this build has Embree.
 bool have_embree();

@@ -18,7 +18,9 @@ void SphereTree::build() {
   const auto n = static_cast<uint32_t>(scene_.triangles.size());
   if (n == 0) return;
   std::vector<BoundingSphere> spheres(n);
-  for (uint32_t t = 0; t < n; ++t) spheres[t] = plugged::triangle_sphere(scene_.vertex(t, 0), scene_.vertex(t, 1), scene_.vertex(t, 2));
+  for (uint32_t t = 0; t < n; ++t)
+    spheres[t] =
+        plugged::triangle_sphere(scene_.vertex(t, 0), scene_.vertex(t, 1), scene_.vertex(t, 2));
 
   // Work list of nodes to split, each with the triangles it was given (breadth first, so the
   // children of a node are contiguous in nodes_).
@@ -107,17 +109,22 @@ namespace {
 // is compiled once for each, so that the engine's loop holds no call it never makes: a test
 // inside it, even one never taken, costs the sphere tree a quarter of its speed.
 struct EngineSphereTest {
-  bool operator()(const Vec3& c, double radius, double t_max) const { return sphere_hit_in_frame(c, radius, t_max); }
+  bool operator()(const Vec3& c, double radius, double t_max) const {
+    return sphere_hit_in_frame(c, radius, t_max);
+  }
 };
 struct PluggedSphereTest {
   bool (*test)(const Vec3&, double, double);
-  bool operator()(const Vec3& c, double radius, double t_max) const { return test(c, radius, t_max); }
+  bool operator()(const Vec3& c, double radius, double t_max) const {
+    return test(c, radius, t_max);
+  }
 };
 }  // namespace
 
 template <class OnTriangle>
-void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
-                          const double* best_t, OnTriangle&& on_triangle) const {
+void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts,
+                          TraversalObserver* observer, const double* best_t,
+                          OnTriangle&& on_triangle) const {
   const PlugIns* plugged_in = installed_plug_ins();
   if (plugged_in && plugged_in->sphere_hit) {
     walk(query, counts, observer, best_t, PluggedSphereTest{plugged_in->sphere_hit}, on_triangle);
@@ -128,7 +135,8 @@ void SphereTree::traverse(const RayQuery& query, TraversalCounts& counts, Traver
 
 template <class SphereTest, class OnTriangle>
 void SphereTree::walk(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
-                      const double* best_t, const SphereTest& sphere_hit, OnTriangle& on_triangle) const {
+                      const double* best_t, const SphereTest& sphere_hit,
+                      OnTriangle& on_triangle) const {
   if (nodes_.empty()) return;
   const TriangleTester test(query, test_);
   const Frame& f = query.frame;
@@ -154,7 +162,8 @@ void SphereTree::walk(const RayQuery& query, TraversalCounts& counts, TraversalO
     ++counts.nodes;
     if (observer) observer->sphere_tested(index, hit);
     if (!hit) continue;
-    if (nearest_first_ && best_t && c.z - node.radius > *best_t) continue;  // begins beyond the best hit
+    if (nearest_first_ && best_t && c.z - node.radius > *best_t)
+      continue;  // begins beyond the best hit
     for (uint32_t i = node.first; i < node.first + node.count; ++i) {
       const uint32_t t = order_[i];
       const auto& v = scene_.triangles[t].v;
@@ -170,7 +179,8 @@ void SphereTree::walk(const RayQuery& query, TraversalCounts& counts, TraversalO
     if (stop || node.child_count == 0) continue;
     if (!nearest_first_) {
       // The original order: as stored. Pushed in reverse so the first child is visited first.
-      for (uint32_t k = node.child_count; k-- > 0;) stack[top++] = {node.first_child + k, false, Vec3(0.0)};
+      for (uint32_t k = node.child_count; k-- > 0;)
+        stack[top++] = {node.first_child + k, false, Vec3(0.0)};
     } else {
       // Nearest first: the child whose centre is least far along the ray is visited first.
       Entry kids[8];
@@ -179,7 +189,8 @@ void SphereTree::walk(const RayQuery& query, TraversalCounts& counts, TraversalO
         kids[k] = {child, true, f.apply_point(nodes_[child].center)};
       }
       for (uint32_t a = 1; a < node.child_count; ++a) {  // insertion sort, farthest first
-        for (uint32_t b = a; b > 0 && kids[b].center.z > kids[b - 1].center.z; --b) std::swap(kids[b], kids[b - 1]);
+        for (uint32_t b = a; b > 0 && kids[b].center.z > kids[b - 1].center.z; --b)
+          std::swap(kids[b], kids[b - 1]);
       }
       for (uint32_t k = 0; k < node.child_count; ++k) stack[top++] = kids[k];
     }
@@ -205,9 +216,8 @@ std::optional<Hit> SphereTree::nearest(const RayQuery& query, TraversalCounts& c
 
 void SphereTree::all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,
                           TraversalCounts& counts, TraversalObserver* observer) const {
-  traverse(query, counts, observer, nullptr, [&](const Hit& h) {
-    return h.t < query.t_max ? visit(h) : true;
-  });
+  traverse(query, counts, observer, nullptr,
+           [&](const Hit& h) { return h.t < query.t_max ? visit(h) : true; });
 }
 
 }  // namespace raystep

@@ -27,10 +27,10 @@ namespace raystep {
 
 struct SphereTreeStats {
   size_t nodes = 0, leaves = 0;
-  int depth = 0;                       // levels below the root
-  std::vector<size_t> big_per_level;   // big triangles kept in the nodes of each level
+  int depth = 0;                      // levels below the root
+  std::vector<size_t> big_per_level;  // big triangles kept in the nodes of each level
   std::vector<size_t> nodes_per_level;
-  size_t largest_leaf = 0;             // triangles in the fullest leaf
+  size_t largest_leaf = 0;  // triangles in the fullest leaf
 };
 
 class SphereTree final : public Accelerator {
@@ -62,8 +62,8 @@ class SphereTree final : public Accelerator {
   void traverse(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
                 const double* best_t, OnTriangle&& on_triangle) const;
   template <class SphereTest, class OnTriangle>
-  void walk(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer, const double* best_t,
-            const SphereTest& sphere_hit, OnTriangle& on_triangle) const;
+  void walk(const RayQuery& query, TraversalCounts& counts, TraversalObserver* observer,
+            const double* best_t, const SphereTest& sphere_hit, OnTriangle& on_triangle) const;
 
   const Scene& scene_;
   TriangleTest test_;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <limits>
 
-
 namespace raystep {
 
 BoundingSphere triangle_bounding_sphere(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 center = (glm::min(a, glm::min(b, c)) + glm::max(a, glm::max(b, c))) * 0.5;
-  const double r = std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
+  const double r =
+      std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
   return {center, r};
 }
 

@@ -11,17 +11,20 @@ namespace raystep {
 
 class TriangleTester {
  public:
-  TriangleTester(const RayQuery& query, TriangleTest test)
-      : query_(query), test_(test) {
+  TriangleTester(const RayQuery& query, TriangleTest test) : query_(query), test_(test) {
     if (test == TriangleTest::watertight) sheared_.emplace(query.ray);  // set up once per ray
   }
 
   std::optional<TriangleHit> operator()(const Vec3& a, const Vec3& b, const Vec3& c) const {
     switch (test_) {
-      case TriangleTest::world: return intersect_triangle_world(query_.ray, a, b, c);
-      case TriangleTest::frame: return intersect_triangle_frame(query_.frame, a, b, c);
-      case TriangleTest::watertight: return intersect_triangle_watertight(*sheared_, a, b, c);
-      case TriangleTest::student: return student_test(a, b, c);
+      case TriangleTest::world:
+        return intersect_triangle_world(query_.ray, a, b, c);
+      case TriangleTest::frame:
+        return intersect_triangle_frame(query_.frame, a, b, c);
+      case TriangleTest::watertight:
+        return intersect_triangle_watertight(*sheared_, a, b, c);
+      case TriangleTest::student:
+        return student_test(a, b, c);
     }
     return std::nullopt;
   }
@@ -29,7 +32,8 @@ class TriangleTester {
  private:
   // A student's test (lesson 2), on the corners moved into the ray frame. Kept out of line so
   // that the engine's own tests, run once per triangle, stay as small as they were.
-  [[gnu::noinline]] std::optional<TriangleHit> student_test(const Vec3& a, const Vec3& b, const Vec3& c) const {
+  [[gnu::noinline]] std::optional<TriangleHit> student_test(const Vec3& a, const Vec3& b,
+                                                            const Vec3& c) const {
     const Frame& f = query_.frame;
     return plugged::triangle_in_frame(f.apply_point(a), f.apply_point(b), f.apply_point(c));
   }

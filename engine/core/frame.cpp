@@ -43,9 +43,9 @@ Frame Frame::from_direction(const Vec3& d) {
 
   // The product Rx(beta) * Rz(alpha), written out.
   Frame f;
-  f.m_ = {ca,       -sa,      0.0, 0.0,   //
-          cb * sa,  cb * ca,  -sb, 0.0,   //
-          sb * sa,  sb * ca,  cb,  0.0};
+  f.m_ = {ca,      -sa,     0.0, 0.0,  //
+          cb * sa, cb * ca, -sb, 0.0,  //
+          sb * sa, sb * ca, cb,  0.0};
   return f;
 }
 

@@ -18,8 +18,8 @@ std::optional<TriangleHit> intersect_triangle_in_frame(const Vec3& a, const Vec3
   const double e_ab = a.x * b.y - a.y * b.x;
   const double e_bc = b.x * c.y - b.y * c.x;
   const double e_ca = c.x * a.y - c.y * a.x;
-  const bool inside = (e_ab >= 0.0 && e_bc >= 0.0 && e_ca >= 0.0) ||
-                      (e_ab <= 0.0 && e_bc <= 0.0 && e_ca <= 0.0);
+  const bool inside =
+      (e_ab >= 0.0 && e_bc >= 0.0 && e_ca >= 0.0) || (e_ab <= 0.0 && e_bc <= 0.0 && e_ca <= 0.0);
   if (!inside) return std::nullopt;
   // Step 4: N'z = 0 means the ray runs in the triangle's plane: no single hit point.
   const double nz = e_ab + e_bc + e_ca;
@@ -33,8 +33,8 @@ std::optional<TriangleHit> intersect_triangle_in_frame(const Vec3& a, const Vec3
   return TriangleHit{z, e_ca / nz, e_ab / nz};
 }
 
-std::optional<TriangleHit> intersect_triangle_frame(const Frame& f, const Vec3& a,
-                                                    const Vec3& b, const Vec3& c) {
+std::optional<TriangleHit> intersect_triangle_frame(const Frame& f, const Vec3& a, const Vec3& b,
+                                                    const Vec3& c) {
   // As the original does it: transform only the x coordinates first (one row of the matrix),
   // and most triangles are already rejected; then y; z only for the few that remain.
   auto row = [&f](int r, const Vec3& p) {

@@ -6,6 +6,8 @@
 
 namespace raystep {
 
-inline double medium_attenuation(double delta, double distance) { return std::exp(-delta * distance); }
+inline double medium_attenuation(double delta, double distance) {
+  return std::exp(-delta * distance);
+}
 
 }  // namespace raystep

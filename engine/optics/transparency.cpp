@@ -7,8 +7,8 @@
 
 namespace raystep {
 
-PartSplit split_part(TransparencyModel model, const Material& m, double n2, bool total_internal_reflection,
-                     double fresnel) {
+PartSplit split_part(TransparencyModel model, const Material& m, double n2,
+                     bool total_internal_reflection, double fresnel) {
   PartSplit s;
   if (model == TransparencyModel::simple) {
     s.kr = m.kr;
@@ -47,7 +47,8 @@ SecondaryRays secondary_rays_in_frame(TransparencyModel model, const Material& m
   s.kt = split.kt;
   s.metal = split.metal;
   s.total_internal_reflection = bends && !t;
-  if (s.kt > 0.0) s.transmitted = model == TransparencyModel::simple ? i : glm::normalize(t ? t->direction : i);
+  if (s.kt > 0.0)
+    s.transmitted = model == TransparencyModel::simple ? i : glm::normalize(t ? t->direction : i);
   return s;
 }
 

@@ -40,8 +40,8 @@ constexpr double kMetalIndex = 10000.0;  // SPEC 4: "index above 10000": reflect
 
 struct SecondaryRays {
   double kr = 0.0, kt = 0.0;
-  Vec3 reflected{0.0};             // valid when kr > 0
-  std::optional<Vec3> transmitted; // set when kt > 0
+  Vec3 reflected{0.0};              // valid when kr > 0
+  std::optional<Vec3> transmitted;  // set when kt > 0
   // What decided it, for the ray tree: the Fresnel reflectance (when computed), total
   // internal reflection, the share Part, and the metal rule.
   std::optional<double> fresnel;
@@ -52,7 +52,7 @@ struct SecondaryRays {
 
 // How a surface's share Part is split (the decision alone, for one surface):
 struct PartSplit {
-  double part = 0.0;   // Part = max(0, 1 - Kd - Ks - Ka); 0 in the simple model
+  double part = 0.0;  // Part = max(0, 1 - Kd - Ks - Ka); 0 in the simple model
   double kr = 0.0, kt = 0.0;
   bool metal = false;  // the metal rule decided it: reflection only
 };
@@ -60,8 +60,8 @@ struct PartSplit {
 // reflection only (Kr = Part) for a metal (n2 above kMetalIndex) or on total internal
 // reflection; else Kr = Part F and Kt = Part (1 - F). `fresnel` is F, meaningful only when the
 // model is refraction, Part > 0, the surface is no metal and there is no total reflection.
-PartSplit split_part(TransparencyModel model, const Material& m, double n2, bool total_internal_reflection,
-                     double fresnel);
+PartSplit split_part(TransparencyModel model, const Material& m, double n2,
+                     bool total_internal_reflection, double fresnel);
 
 // Works in the incident ray's own frame, as the original does: the incident direction is
 // I = (0, 0, 1), so the reflected ray is reflect_in_frame(n) and the directions returned are

@@ -22,7 +22,9 @@ void install_plug_ins(const PlugIns* plug_ins) { detail::g_plug_ins = plug_ins; 
 PlugIns engine_plug_ins() {
   PlugIns p;
   p.image_points = pixel_sample_points;
-  p.primary_ray = [](const Camera& camera, double px, double py) { return camera.ray_through(px, py); };
+  p.primary_ray = [](const Camera& camera, double px, double py) {
+    return camera.ray_through(px, py);
+  };
   p.from_direction = Frame::from_direction;
   p.compose = [](const Frame& later, const Frame& first) { return later * first; };
   p.triangle_in_frame = intersect_triangle_in_frame;

@@ -18,9 +18,12 @@ AccelKind resolve_accel(const RenderOptions& o) {
   if (o.accel != AccelKind::automatic) return o.accel;
   switch (o.stage) {
     case Stage::primary:
-    case Stage::frames: return AccelKind::brute;  // lessons 1-2 test every triangle
-    case Stage::hierarchies: return AccelKind::spheres;
-    default: return AccelKind::bvh;
+    case Stage::frames:
+      return AccelKind::brute;  // lessons 1-2 test every triangle
+    case Stage::hierarchies:
+      return AccelKind::spheres;
+    default:
+      return AccelKind::bvh;
   }
 }
 
@@ -37,8 +40,9 @@ Image render_image(const Scene& scene, const Accelerator& accel, const RenderOpt
   const Tracer tracer(scene, accel, options, textures);
   const auto start = std::chrono::steady_clock::now();
 
-  const int threads = options.threads > 0 ? options.threads
-                                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   tbb::task_arena arena(threads);
   tbb::combinable<RayCounts> counts;
   std::atomic<int> rows_done{0};  // counted in tile rows' worth of pixels
@@ -81,7 +85,8 @@ Image render_image(const Scene& scene, const Accelerator& accel, const RenderOpt
   });
 
   if (stats) {
-    stats->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats->counts = counts.combine([](RayCounts a, const RayCounts& b) { return a += b; });
     std::sort(bad.begin(), bad.end());
     stats->bad_pixels = std::move(bad);

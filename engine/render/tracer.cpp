@@ -45,7 +45,8 @@ bool dispersive(const Object* o) { return o && o->dispersion.dispersive(); }
 
 double uv_per_length(const Scene& scene, uint32_t tri) {
   const auto& t = scene.triangles[tri];
-  const Vec2 a = scene.vertices[t.v[0]].uv, b = scene.vertices[t.v[1]].uv, c = scene.vertices[t.v[2]].uv;
+  const Vec2 a = scene.vertices[t.v[0]].uv, b = scene.vertices[t.v[1]].uv,
+             c = scene.vertices[t.v[2]].uv;
   const double uv_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   const double area = glm::length(scene.face_normal(tri));
   return area > 0.0 ? std::sqrt(uv_area / area) : 0.0;
@@ -90,7 +91,8 @@ Color Tracer::combine(const Color* colors, int count) {
 Color Tracer::pixel(int x, int y, RayCounts& counts, RayObserver* observer) const {
   const SamplePoints s = sample_points(x, y, options_.antialias);
   std::array<Color, 4> colors;
-  for (int i = 0; i < s.count; ++i) colors[i] = sample(s.points[i].x, s.points[i].y, counts, observer);
+  for (int i = 0; i < s.count; ++i)
+    colors[i] = sample(s.points[i].x, s.points[i].y, counts, observer);
   return combine(colors.data(), s.count);
 }
 
@@ -104,8 +106,8 @@ Color Tracer::sample(double px, double py, RayCounts& counts, RayObserver* obser
 }
 
 Tracer::RayState Tracer::child(const RayState& parent, RayKind kind, const Vec3& origin_in_frame,
-                               const Vec3& direction_in_frame, const MediumStack& media,
-                               double t, double weight) const {
+                               const Vec3& direction_in_frame, const MediumStack& media, double t,
+                               double weight) const {
   RayState c;
   c.kind = kind;
   c.generation = parent.generation + 1;
@@ -125,9 +127,8 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   const Ray world{ray.frame.world_origin(), glm::normalize(ray.frame.world_direction())};
   int id = -1;
   if (ctx.observer) {
-    id = ctx.observer->begin_ray({ray.kind, ray.parent, ray.generation, world, ray.frame,
-                                  kInfinity, ray.pixel, ray.weight, ray.wavelength,
-                                  ray.spectral_weight});
+    id = ctx.observer->begin_ray({ray.kind, ray.parent, ray.generation, world, ray.frame, kInfinity,
+                                  ray.pixel, ray.weight, ray.wavelength, ray.spectral_weight});
   }
   RayResult result;
   auto finish = [&](const Color& c) {
@@ -175,9 +176,12 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   // Lesson 4, objects that touch: the faces of other objects on this same surface are crossed
   // with it, as one interface (render/interface.hpp). Only where the stack can change: a surface
   // that passes light on, or one the ray leaves; an opaque front face just reflects.
-  const FaceCrossing nearest{hit->triangle, scene_.triangles[hit->triangle].object,
+  const FaceCrossing nearest{hit->triangle,
+                             scene_.triangles[hit->triangle].object,
                              glm::dot(world.direction, scene_.face_normal(hit->triangle)) < 0.0,
-                             hit->t, hit->u, hit->v};
+                             hit->t,
+                             hit->u,
+                             hit->v};
   InterfaceFaces faces;
   faces.faces[0] = nearest;
   faces.count = 1;
@@ -205,13 +209,15 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   if (at_least(options_.stage, Stage::shading) && m.texture >= 0) {
     surface.uv = interpolated_uv(scene_, shown.triangle, shown.u, shown.v);
     const double cos_view = std::max(0.05, std::abs(glm::dot(world.direction, outward)));
-    const double footprint = pixel_angle_ * (ray.distance + t) / cos_view *
-                             uv_per_length(scene_, shown.triangle);
+    const double footprint =
+        pixel_angle_ * (ray.distance + t) / cos_view * uv_per_length(scene_, shown.triangle);
     c = textures_.sample(m.texture, surface.uv, footprint);
-    if (textures_.filter() == TextureFilter::nearest) surface.texel = textures_.nearest_texel(m.texture, surface.uv);
+    if (textures_.filter() == TextureFilter::nearest)
+      surface.texel = textures_.nearest_texel(m.texture, surface.uv);
   }
   // A mesh file's colours per vertex multiply C, at every stage (shading/vertex_color.hpp).
-  if (!scene_.vertex_colors.empty()) c *= interpolated_vertex_color(scene_, shown.triangle, shown.u, shown.v);
+  if (!scene_.vertex_colors.empty())
+    c *= interpolated_vertex_color(scene_, shown.triangle, shown.u, shown.v);
 
   // The media on either side (lesson 4): the ray travelled in the innermost of `before`, and
   // goes on in the innermost of `beyond`.
@@ -264,8 +270,8 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
     sec = secondary_rays_in_frame(options_.transparency, m, n_frame, n1, n2);
   }
   if (ctx.observer) {
-    ctx.observer->secondary(id, {sec.part, sec.kr, sec.kt, sec.fresnel,
-                                 sec.total_internal_reflection, sec.metal});
+    ctx.observer->secondary(
+        id, {sec.part, sec.kr, sec.kt, sec.fresnel, sec.total_internal_reflection, sec.metal});
   }
   if (sec.kr > 0.0) {
     RayState r = child(ray, RayKind::reflected, hit_in_frame + lift * facing_frame, sec.reflected,
@@ -316,11 +322,12 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   return finish(result.attenuation * (result.local + result.reflected + result.transmitted));
 }
 
-Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& lifted, const Vec3& n,
-                             const Vec3& facing, const Vec3& world_point, const Material& m,
-                             const Color& c, int id, Context& ctx) const {
+Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& lifted,
+                             const Vec3& n, const Vec3& facing, const Vec3& world_point,
+                             const Material& m, const Color& c, int id, Context& ctx) const {
   Color sum = ambient_term(m, c, scene_.ambient);
-  const Vec3 mirror = plugged::reflected_in_frame(n);  // the mirror direction of the view ray (Phong)
+  // The mirror direction of the view ray (Phong).
+  const Vec3 mirror = plugged::reflected_in_frame(n);
   const bool feelers = at_least(options_.stage, Stage::shadows) && options_.shadows;
   for (size_t j = 0; j < scene_.lights.size(); ++j) {
     const Light& light = scene_.lights[j];

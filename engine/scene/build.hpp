@@ -11,7 +11,8 @@ namespace raystep {
 
 // Throws InputError naming the scene file and the JSON pointer of the object at fault.
 // Zero-area triangles are dropped; `warnings` receives one line counting them.
-Scene build_scene(const SceneDescription& description, std::vector<std::string>* warnings = nullptr);
+Scene build_scene(const SceneDescription& description,
+                  std::vector<std::string>* warnings = nullptr);
 
 // Mesh and texture paths are relative to the scene file's folder.
 std::string resolve_scene_path(const SceneDescription& description, const std::string& path);

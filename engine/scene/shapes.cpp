@@ -20,14 +20,13 @@ Mesh make_sphere(const SphereShape& s) {
   // Points on the unit sphere first; scaled and moved at the end so that a shared midpoint is
   // computed once and reused by both triangles of its edge.
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> p = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0},
-                         {0, -1, t}, {0, 1, t},  {0, -1, -t}, {0, 1, -t},
-                         {t, 0, -1}, {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Vec3> p = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (auto& v : p) v = glm::normalize(v);
   std::vector<std::array<uint32_t, 3>> f = {
-      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
       {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-      {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   for (int level = 0; level < s.subdivisions; ++level) {
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoint;
     auto mid = [&](uint32_t a, uint32_t b) {
@@ -54,7 +53,8 @@ Mesh make_sphere(const SphereShape& s) {
   m.vertices.reserve(p.size());
   for (const auto& n : p) {
     // v runs bottom (0) to top (1), as on every other shape and in the texture sampler.
-    const Vec2 uv{0.5 + std::atan2(n.z, n.x) / (2 * kPi), 1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi};
+    const Vec2 uv{0.5 + std::atan2(n.z, n.x) / (2 * kPi),
+                  1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi};
     add_vertex(m, s.center + s.radius * n, n, uv);
   }
   m.triangles = std::move(f);
@@ -66,14 +66,20 @@ Mesh make_box(const BoxShape& b) {
   Mesh m;
   const Vec3 lo = b.min, hi = b.max;
   // Each face: its normal and its four corners counter-clockwise seen from outside.
-  struct Face { Vec3 n; Vec3 c[4]; };
+  struct Face {
+    Vec3 n;
+    Vec3 c[4];
+  };
   const Face faces[6] = {
       {{1, 0, 0}, {{hi.x, lo.y, hi.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}}},
-      {{-1, 0, 0}, {{lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}}},
+      {{-1, 0, 0},
+       {{lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}}},
       {{0, 1, 0}, {{lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z}}},
-      {{0, -1, 0}, {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}}},
+      {{0, -1, 0},
+       {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}}},
       {{0, 0, 1}, {{lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}}},
-      {{0, 0, -1}, {{hi.x, lo.y, lo.z}, {lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}}},
+      {{0, 0, -1},
+       {{hi.x, lo.y, lo.z}, {lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}}},
   };
   const Vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   for (const auto& face : faces) {
@@ -146,8 +152,10 @@ Mesh make_cylinder(const CylinderShape& c) {
       }
       for (int i = 0; i < n; ++i) {
         const uint32_t a = first + i, b = first + (i + 1) % n;
-        if (cap) m.triangles.push_back({mid, a, b});
-        else m.triangles.push_back({mid, b, a});
+        if (cap)
+          m.triangles.push_back({mid, a, b});
+        else
+          m.triangles.push_back({mid, b, a});
       }
     }
   }
@@ -159,10 +167,14 @@ Mesh make_shape_mesh(const Shape& shape) {
   return std::visit(
       [](const auto& s) -> Mesh {
         using T = std::decay_t<decltype(s)>;
-        if constexpr (std::is_same_v<T, SphereShape>) return make_sphere(s);
-        else if constexpr (std::is_same_v<T, BoxShape>) return make_box(s);
-        else if constexpr (std::is_same_v<T, PlaneShape>) return make_plane(s);
-        else return make_cylinder(s);
+        if constexpr (std::is_same_v<T, SphereShape>)
+          return make_sphere(s);
+        else if constexpr (std::is_same_v<T, BoxShape>)
+          return make_box(s);
+        else if constexpr (std::is_same_v<T, PlaneShape>)
+          return make_plane(s);
+        else
+          return make_cylinder(s);
       },
       shape);
 }

@@ -25,6 +25,8 @@ struct LightTerms {
 LightTerms light_terms(const Material& m, const Color& c, const Vec3& n, const Vec3& mirror,
                        const Vec3& to_light, const Color& arriving);
 
-inline Color ambient_term(const Material& m, const Color& c, const Color& ia) { return m.ka * ia * c; }
+inline Color ambient_term(const Material& m, const Color& c, const Color& ia) {
+  return m.ka * ia * c;
+}
 
 }  // namespace raystep

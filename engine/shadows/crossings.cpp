@@ -33,7 +33,8 @@ FeelerResult combine_crossings(const std::vector<FeelerCrossing>& crossings,
   std::vector<Inside> inside;
   for (size_t i = 0; i < crossings.size(); ++i) {
     const FeelerCrossing& c = crossings[i];
-    const bool same_crossing = i > 0 && !r.blockers.empty() && crossings[i - 1].object == c.object &&
+    const bool same_crossing = i > 0 && !r.blockers.empty() &&
+                               crossings[i - 1].object == c.object &&
                                c.t - crossings[i - 1].t <= 1e-9 * (1.0 + c.t);
     if (same_crossing) continue;
     r.blockers.push_back(c.triangle);

@@ -27,7 +27,7 @@ namespace raystep {
 enum class TransparencyModel;
 
 struct FeelerCrossing {
-  double t = 0.0;             // distance along the feeler
+  double t = 0.0;  // distance along the feeler
   uint32_t triangle = 0;
   uint32_t object = 0;        // the object the triangle belongs to
   double transmission = 1.0;  // what this crossing alone lets through (surface_transmission)
@@ -45,8 +45,8 @@ struct FeelerResult {
 
 // face_normal: the triangle's unit face normal (either orientation); direction: the feeler's
 // unit direction; index: the refraction index of the triangle's object.
-double surface_transmission(TransparencyModel model, const Material& m, double index, const Vec3& face_normal,
-                            const Vec3& direction);
+double surface_transmission(TransparencyModel model, const Material& m, double index,
+                            const Vec3& face_normal, const Vec3& direction);
 
 // along_the_feeler: every crossing, sorted by distance (ties by triangle index);
 // light_distance: where the feeler ends, at the light.

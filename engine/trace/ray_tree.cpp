@@ -22,7 +22,9 @@ int RayTreeRecorder::begin_ray(const RayStart& start) {
 }
 
 void RayTreeRecorder::surface(int ray, const SurfaceRecord& s) { tree_.rays[ray].surface = s; }
-void RayTreeRecorder::secondary(int ray, const SecondaryRecord& s) { tree_.rays[ray].secondary = s; }
+void RayTreeRecorder::secondary(int ray, const SecondaryRecord& s) {
+  tree_.rays[ray].secondary = s;
+}
 void RayTreeRecorder::light(int ray, const LightRecord& l) { tree_.rays[ray].lights.push_back(l); }
 
 void RayTreeRecorder::end_ray(int ray, const RayResult& r) {

@@ -24,7 +24,7 @@ struct RayNode {
 
 // One primary ray's whole recursion.
 struct RayTree {
-  Vec2 point{0.0};  // the image point the primary ray went through
+  Vec2 point{0.0};            // the image point the primary ray went through
   std::vector<RayNode> rays;  // rays[0] is the primary ray; ids are indices
   const RayNode& root() const { return rays.front(); }
 };

@@ -205,7 +205,8 @@ std::vector<FactorInput> factor_inputs() {
 }
 
 std::string describe(const FactorInput& f) {
-  std::string s = light_type_name(f.light.type) + std::string(" light at ") + show(f.light.position);
+  std::string s =
+      light_type_name(f.light.type) + std::string(" light at ") + show(f.light.position);
   if (f.light.type != LightType::omni) {
     s += ", direction " + show(f.light.direction) + ", cone " + show(f.light.cone) + " rad (" +
          show(f.light.cone * 180.0 / M_PI) + " degrees)";

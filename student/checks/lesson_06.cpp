@@ -118,10 +118,9 @@ SlotVerdict check_surface_transmission(const PlugIns& yours) {
         const double mine = yours.surface_transmission(model, s.material, s.index, n, d);
         const double engine = surface_transmission(model, s.material, s.index, n, d);
         if (close(mine, engine)) continue;
-        const std::string input =
-            std::string(transparency_name(model)) + " model, " +
-            s.name + ", face normal " + show(n) + ", feeler direction " + show(d) +
-            " (direction . normal = " + show(glm::dot(d, n)) + ")";
+        const std::string input = std::string(transparency_name(model)) + " model, " + s.name +
+                                  ", face normal " + show(n) + ", feeler direction " + show(d) +
+                                  " (direction . normal = " + show(glm::dot(d, n)) + ")";
         return failed(slot, input, show(mine), show(engine), difference(mine, engine),
                       transmission_hint(model, s, n, d, mine, engine));
       }

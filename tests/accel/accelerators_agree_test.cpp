@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -34,7 +34,8 @@ namespace {
 constexpr const char* kBunny = "/usr/share/glmark2/models/bunny.obj";
 
 // A query as the tracer forms one: the frame first, the world ray read off it.
-RayQuery query(const Vec3& origin, const Vec3& direction, double t_max = std::numeric_limits<double>::infinity()) {
+RayQuery query(const Vec3& origin, const Vec3& direction,
+               double t_max = std::numeric_limits<double>::infinity()) {
   RayQuery q;
   q.frame = Frame::from_ray(origin, direction);
   q.ray = Ray{q.frame.world_origin(), glm::normalize(q.frame.world_direction())};
@@ -144,16 +145,21 @@ Rays rays_for(const Scene& s, int random_count, unsigned seed, int camera_stride
     const Vec3 o = (i % 3 == 0) ? inside() : outside();
     Vec3 target;
     switch (i % 4) {
-      case 0: target = inside(); break;  // anywhere
-      case 1: {                          // a random point of a random triangle
+      case 0:
+        target = inside();
+        break;   // anywhere
+      case 1: {  // a random point of a random triangle
         const uint32_t t = pick(rng);
         double a = u(rng), b = u(rng);
         if (a + b > 1) a = 1 - a, b = 1 - b;
-        target = s.vertex(t, 0) + a * (s.vertex(t, 1) - s.vertex(t, 0)) + b * (s.vertex(t, 2) - s.vertex(t, 0));
+        target = s.vertex(t, 0) + a * (s.vertex(t, 1) - s.vertex(t, 0)) +
+                 b * (s.vertex(t, 2) - s.vertex(t, 0));
         break;
       }
-      case 2: target = s.vertex(pick(rng), int(u(rng) * 3) % 3); break;  // a vertex
-      default: {                                                          // a point on an edge
+      case 2:
+        target = s.vertex(pick(rng), int(u(rng) * 3) % 3);
+        break;    // a vertex
+      default: {  // a point on an edge
         const uint32_t t = pick(rng);
         const int k = int(u(rng) * 3) % 3;
         const double w = u(rng);
@@ -185,19 +191,24 @@ struct Named {
 
 std::vector<Named> accelerators(const Scene& s) {
   std::vector<Named> out;
-  out.push_back({"spheres (nearest first)", std::make_unique<SphereTree>(s, TriangleTest::frame, true), true});
-  out.push_back({"spheres (original order)", std::make_unique<SphereTree>(s, TriangleTest::frame, false), true});
+  out.push_back({"spheres (nearest first)",
+                 std::make_unique<SphereTree>(s, TriangleTest::frame, true), true});
+  out.push_back({"spheres (original order)",
+                 std::make_unique<SphereTree>(s, TriangleTest::frame, false), true});
   out.push_back({"bvh", std::make_unique<Bvh>(s), true});
   out.push_back({"bvh (one thread)", std::make_unique<Bvh>(s, 1), true});
-  if (have_embree()) out.push_back({"embree", build_accelerator(AccelKind::embree, s, TriangleTest::frame, true), false});
+  if (have_embree())
+    out.push_back(
+        {"embree", build_accelerator(AccelKind::embree, s, TriangleTest::frame, true), false});
   return out;
 }
 
 std::string describe(const RayQuery& q) {
   std::ostringstream o;
   o.precision(17);
-  o << "ray from (" << q.ray.origin.x << ", " << q.ray.origin.y << ", " << q.ray.origin.z << ") along ("
-    << q.ray.direction.x << ", " << q.ray.direction.y << ", " << q.ray.direction.z << ")";
+  o << "ray from (" << q.ray.origin.x << ", " << q.ray.origin.y << ", " << q.ray.origin.z
+    << ") along (" << q.ray.direction.x << ", " << q.ray.direction.y << ", " << q.ray.direction.z
+    << ")";
   return o.str();
 }
 
@@ -205,8 +216,8 @@ std::string describe(const RayQuery& q) {
 // `brute_stride`th). The exact ones must agree on every ray. Embree (float) is not asked about
 // rays aimed at vertices and edges, and may differ on at most `embree_slack` of the others
 // (rays grazing an edge or a silhouette within float rounding), with distances within 1e-4.
-void expect_nearest_agree(const Scene& s, const Rays& rays, size_t brute_stride = 1, double embree_slack = 2e-3,
-                          double min_hits = 0.1) {
+void expect_nearest_agree(const Scene& s, const Rays& rays, size_t brute_stride = 1,
+                          double embree_slack = 2e-3, double min_hits = 0.1) {
   const auto& queries = rays.queries;
   const BruteForce brute_force(s, TriangleTest::frame);
   const Accelerator& brute = brute_force;
@@ -218,7 +229,8 @@ void expect_nearest_agree(const Scene& s, const Rays& rays, size_t brute_stride 
     ++checked;
     hits += expected[i].has_value();
   }
-  EXPECT_GE(double(hits), min_hits * checked) << "too few rays hit anything for the test to mean much";
+  EXPECT_GE(double(hits), min_hits * checked)
+      << "too few rays hit anything for the test to mean much";
   for (const auto& a : accelerators(s)) {
     size_t wrong = 0, asked = 0;
     std::string first;
@@ -228,34 +240,45 @@ void expect_nearest_agree(const Scene& s, const Rays& rays, size_t brute_stride 
       TraversalCounts c;
       const auto got = a.accel->nearest(queries[i], c);
       const auto& want = expected[i];
-      const bool same = got.has_value() == want.has_value() &&
-                        (!got || (got->triangle == want->triangle &&
-                                  (a.exact ? got->t == want->t && got->u == want->u && got->v == want->v
-                                           : std::abs(got->t - want->t) <= 1e-4 * want->t)));
+      const bool same =
+          got.has_value() == want.has_value() &&
+          (!got || (got->triangle == want->triangle &&
+                    (a.exact ? got->t == want->t && got->u == want->u && got->v == want->v
+                             : std::abs(got->t - want->t) <= 1e-4 * want->t)));
       if (!same && wrong++ == 0) {
         std::ostringstream o;
         o.precision(9);
         o << describe(queries[i]) << ": brute force ";
-        if (want) o << "triangle " << want->triangle << " at t = " << want->t; else o << "misses";
+        if (want)
+          o << "triangle " << want->triangle << " at t = " << want->t;
+        else
+          o << "misses";
         o << ", " << a.name << " ";
-        if (got) o << "triangle " << got->triangle << " at t = " << got->t; else o << "misses";
+        if (got)
+          o << "triangle " << got->triangle << " at t = " << got->t;
+        else
+          o << "misses";
         first = o.str();
       }
     }
     if (a.exact) {
-      EXPECT_EQ(wrong, 0u) << a.name << " disagrees with brute force on " << wrong << " of " << asked
-                           << " rays; the first: " << first;
+      EXPECT_EQ(wrong, 0u) << a.name << " disagrees with brute force on " << wrong << " of "
+                           << asked << " rays; the first: " << first;
     } else {
-      if (wrong > 0) std::printf("  (%s differs from brute force on %zu of %zu rays)\n", a.name.c_str(), wrong, asked);
+      if (wrong > 0)
+        std::printf("  (%s differs from brute force on %zu of %zu rays)\n", a.name.c_str(), wrong,
+                    asked);
       EXPECT_LE(double(wrong), embree_slack * asked)
-          << a.name << " disagrees with brute force on " << wrong << " of " << asked << " rays; the first: " << first;
+          << a.name << " disagrees with brute force on " << wrong << " of " << asked
+          << " rays; the first: " << first;
     }
   }
 }
 
 // all_hits on random segments: the same set of triangles as brute force's (for Embree: except
 // on rays aimed at vertices and edges, and on at most 0.2 % of the others), each triangle once.
-void expect_all_hits_agree(const Scene& s, int count, unsigned seed, size_t* repeated_out = nullptr) {
+void expect_all_hits_agree(const Scene& s, int count, unsigned seed,
+                           size_t* repeated_out = nullptr) {
   const BruteForce brute(s, TriangleTest::frame);
   Rays rays = rays_for(s, count, seed, 1 << 30);
   auto& queries = rays.queries;
@@ -271,7 +294,13 @@ void expect_all_hits_agree(const Scene& s, int count, unsigned seed, size_t* rep
   auto collect = [](const Accelerator& a, const RayQuery& q) {
     std::multiset<uint32_t> out;
     TraversalCounts c;
-    a.all_hits(q, [&](const Hit& h) { out.insert(h.triangle); return true; }, c);
+    a.all_hits(
+        q,
+        [&](const Hit& h) {
+          out.insert(h.triangle);
+          return true;
+        },
+        c);
     return out;
   };
   std::vector<std::multiset<uint32_t>> expected;
@@ -290,10 +319,13 @@ void expect_all_hits_agree(const Scene& s, int count, unsigned seed, size_t* rep
       const auto got = collect(*a.accel, queries[i]);
       const std::set<uint32_t> once(got.begin(), got.end());
       repeated += once.size() != got.size();
-      const bool same = a.exact ? got == expected[i] : once == std::set<uint32_t>(expected[i].begin(), expected[i].end());
+      const bool same = a.exact
+                            ? got == expected[i]
+                            : once == std::set<uint32_t>(expected[i].begin(), expected[i].end());
       if (!same && wrong++ == 0) {
-        first = describe(queries[i]) + " up to t = " + std::to_string(queries[i].t_max) + ": brute force finds " +
-                std::to_string(expected[i].size()) + " triangles, " + a.name + " " + std::to_string(got.size());
+        first = describe(queries[i]) + " up to t = " + std::to_string(queries[i].t_max) +
+                ": brute force finds " + std::to_string(expected[i].size()) + " triangles, " +
+                a.name + " " + std::to_string(got.size());
       }
     }
     // Each triangle once: the tracer multiplies the transmission of every blocker it is given,
@@ -303,7 +335,9 @@ void expect_all_hits_agree(const Scene& s, int count, unsigned seed, size_t* rep
     if (a.exact) {
       EXPECT_EQ(wrong, 0u) << a.name << ": " << first;
     } else {
-      if (wrong > 0) std::printf("  (%s's all_hits differs on %zu of %zu segments)\n", a.name.c_str(), wrong, asked);
+      if (wrong > 0)
+        std::printf("  (%s's all_hits differs on %zu of %zu segments)\n", a.name.c_str(), wrong,
+                    asked);
       EXPECT_LE(double(wrong), 2e-3 * asked) << a.name << ": " << first;
     }
   }
@@ -312,7 +346,13 @@ void expect_all_hits_agree(const Scene& s, int count, unsigned seed, size_t* rep
     for (size_t i = 0; i < std::min<size_t>(queries.size(), 200); ++i) {
       int calls = 0;
       TraversalCounts c;
-      a.accel->all_hits(queries[i], [&](const Hit&) { ++calls; return false; }, c);
+      a.accel->all_hits(
+          queries[i],
+          [&](const Hit&) {
+            ++calls;
+            return false;
+          },
+          c);
       EXPECT_LE(calls, 1) << a.name;
     }
   }
@@ -329,7 +369,8 @@ TEST(accelerators_agree, random_triangles_nearest) {
 }
 
 TEST(accelerators_agree, bunny_nearest) {
-  if (!std::filesystem::exists(kBunny)) GTEST_SKIP() << kBunny << " is missing (apt-get install glmark2-data)";
+  if (!std::filesystem::exists(kBunny))
+    GTEST_SKIP() << kBunny << " is missing (apt-get install glmark2-data)";
   const Scene s = bunny_scene();
   // Brute force tests all 69,666 triangles per ray: every 113th of the rays is enough.
   expect_nearest_agree(s, rays_for(s, 60000, 4, 7), 113);
@@ -352,8 +393,9 @@ TEST(accelerators_agree, embree_all_hits_reports_each_triangle_once) {
   if (!have_embree()) GTEST_SKIP() << "this build has no Embree";
   size_t repeated = 0;
   expect_all_hits_agree(random_triangles_scene(3000, 6), 5000, 7, &repeated);
-  EXPECT_EQ(repeated, 0u) << "embree's all_hits reported a triangle more than once on " << repeated
-                          << " segments; the tracer would multiply that blocker's transmission twice";
+  EXPECT_EQ(repeated, 0u)
+      << "embree's all_hits reported a triangle more than once on " << repeated
+      << " segments; the tracer would multiply that blocker's transmission twice";
 }
 
 TEST(accelerators_agree, empty_scene_and_one_triangle) {
@@ -404,7 +446,8 @@ void expect_sphere_tree_sane(const Scene& s) {
           const uint32_t t = order[j];
           const Vec3 a = s.vertex(t, 0), b = s.vertex(t, 1), c = s.vertex(t, 2);
           const Vec3 center = (glm::min(a, glm::min(b, c)) + glm::max(a, glm::max(b, c))) * 0.5;
-          const double r = std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
+          const double r =
+              std::max({glm::length(a - center), glm::length(b - center), glm::length(c - center)});
           EXPECT_LE(glm::length(center - n.center) + r, n.radius * (1 + 1e-12) + 1e-12)
               << "triangle " << t << " sticks out of node " << i;
           // A triangle kept in an interior node's own list is big for it.
@@ -416,7 +459,8 @@ void expect_sphere_tree_sane(const Scene& s) {
       }
     }
     EXPECT_EQ(st.leaves, leaves);
-    EXPECT_EQ(big, own_in_interior) << "big triangles per level must add up to the interior nodes' lists";
+    EXPECT_EQ(big, own_in_interior)
+        << "big triangles per level must add up to the interior nodes' lists";
     size_t per_level = 0;
     for (size_t n : st.nodes_per_level) per_level += n;
     EXPECT_EQ(per_level, nodes.size());
@@ -436,7 +480,8 @@ TEST(accelerators_agree, bvh_structure) {
   const Bvh serial(s, 1);
   const auto& nodes = bvh.nodes();
   ASSERT_FALSE(nodes.empty());
-  EXPECT_EQ(bvh.stats().nodes, serial.stats().nodes) << "the tree must not depend on the thread count";
+  EXPECT_EQ(bvh.stats().nodes, serial.stats().nodes)
+      << "the tree must not depend on the thread count";
   EXPECT_EQ(bvh.triangle_order(), serial.triangle_order());
   std::vector<int> seen(s.triangles.size(), 0);
   size_t leaves = 0;
@@ -459,7 +504,8 @@ TEST(accelerators_agree, bvh_structure) {
       for (uint32_t t : tris) {
         for (int k = 0; k < 3; ++k) {
           const Vec3 v = s.vertex(t, k);
-          EXPECT_TRUE(v.x >= lo.x && v.y >= lo.y && v.z >= lo.z && v.x <= hi.x && v.y <= hi.y && v.z <= hi.z)
+          EXPECT_TRUE(v.x >= lo.x && v.y >= lo.y && v.z >= lo.z && v.x <= hi.x && v.y <= hi.y &&
+                      v.z <= hi.z)
               << "triangle " << t << " outside its box";
         }
       }
@@ -468,7 +514,8 @@ TEST(accelerators_agree, bvh_structure) {
         for (uint32_t t : tris) ++seen[t];
       }
     }
-    for (int i = n.used; i < 4; ++i) EXPECT_GT(n.lo_x[i], n.hi_x[i]) << "an unused slot must be empty";
+    for (int i = n.used; i < 4; ++i)
+      EXPECT_GT(n.lo_x[i], n.hi_x[i]) << "an unused slot must be empty";
   }
   EXPECT_EQ(leaves, bvh.stats().leaves);
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));

@@ -333,10 +333,10 @@ TEST(output_safety, a_ray_tree_too_large_for_memory_is_a_clear_error) {
       { "name": "outer", "shape": { "type": "box", "min": [-3, -3, -3], "max": [3, 3, 3] }, "material": "mirror" },
       { "name": "inner", "shape": { "type": "box", "min": [-2, -2, -2], "max": [2, 2, 2] }, "material": "glass",
         "refraction_index": 1.0 } ] })";
-  const auto r = test::run_command(
-      "ulimit -v 1500000; " + raystep() + " trace " + dir +
-      "/hall.json --stage refraction --transparency simple --depth 64 --min-weight 0 --pixel 10,10 -o " + dir +
-      "/t.json");
+  const auto r = test::run_command("ulimit -v 1500000; " + raystep() + " trace " + dir +
+                                   "/hall.json --stage refraction --transparency simple --depth 64 "
+                                   "--min-weight 0 --pixel 10,10 -o " +
+                                   dir + "/t.json");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("error: " + dir + "/t.json: expected a ray tree that fits in memory"),
             std::string::npos)

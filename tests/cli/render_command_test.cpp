@@ -42,8 +42,8 @@ std::string joined(const std::vector<std::string>& names) {
 
 TEST(RenderCommand, RendersTheLessonSceneToPng) {
   const std::string out = output_dir("RenderCommand.RendersTheLessonSceneToPng") + "/lesson1.png";
-  const auto r = run_command(raystep() + " render " + quoted(lesson_scene()) + " -o " + quoted(out) +
-                             " --width 64 --height 48 -q");
+  const auto r = run_command(raystep() + " render " + quoted(lesson_scene()) + " -o " +
+                             quoted(out) + " --width 64 --height 48 -q");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(out)) << r.output;
 
@@ -81,7 +81,8 @@ TEST(RenderCommand, BadSceneExitsWith2AndLeavesNoFile) {
     "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0], "width": -3 },
     "materials": [], "objects": [] })";
   const std::string folder = output_dir("RenderCommand.BadScene.out");
-  const auto r = run_command(raystep() + " render " + quoted(in) + " -o " + quoted(folder + "/x.png") + " -q");
+  const auto r =
+      run_command(raystep() + " render " + quoted(in) + " -o " + quoted(folder + "/x.png") + " -q");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   // "error: FILE: at /json/pointer: expected ..., found ..."
   EXPECT_NE(r.output.find("error: " + in + ": at /camera/width: expected "), std::string::npos)
@@ -98,7 +99,8 @@ TEST(RenderCommand, MissingMeshExitsWith2AndLeavesNoFile) {
     "materials": [ { "name": "m" } ],
     "objects": [ { "mesh": { "file": "gone.obj" }, "material": "m" } ] })";
   const std::string folder = output_dir("RenderCommand.MissingMesh.out");
-  const auto r = run_command(raystep() + " render " + quoted(in) + " -o " + quoted(folder + "/x.png") + " -q");
+  const auto r =
+      run_command(raystep() + " render " + quoted(in) + " -o " + quoted(folder + "/x.png") + " -q");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(in + ": at /objects/0/mesh/file"), std::string::npos) << r.output;
   EXPECT_TRUE(entries(folder).empty()) << "left behind: " << joined(entries(folder));
@@ -134,8 +136,8 @@ TEST(RenderCommand, BadOptionValueExitsWith2) {
 TEST(RenderCommand, HelpListsTheOptions) {
   const auto r = run_command(raystep() + " render --help");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  for (const char* option : {"--stage", "--aa", "--threads", "--depth", "--width", "--height",
-                             "--accel", "--output"}) {
+  for (const char* option :
+       {"--stage", "--aa", "--threads", "--depth", "--width", "--height", "--accel", "--output"}) {
     EXPECT_NE(r.output.find(option), std::string::npos) << option << " missing from:\n" << r.output;
   }
   // The top-level help names the command.

@@ -29,8 +29,8 @@ std::string str(const Vec3& v) {
 // Directions where the alpha/beta construction has special cases: along the Z axis (r = 0,
 // alpha undefined), along X and Y (beta = 90 degrees), and almost along Z.
 std::vector<Vec3> awkward_directions() {
-  std::vector<Vec3> d = {{0, 0, 1},   {0, 0, -1},  {1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
-                         {0, -1, 0},  {1, 1, 0},   {0, 0, 7},  {0, 0, -1e-3}, {3, -4, 0}};
+  std::vector<Vec3> d = {{0, 0, 1},  {0, 0, -1}, {1, 0, 0}, {-1, 0, 0},    {0, 1, 0},
+                         {0, -1, 0}, {1, 1, 0},  {0, 0, 7}, {0, 0, -1e-3}, {3, -4, 0}};
   for (double tiny : {1e-8, 1e-20, 1e-100}) {
     d.push_back({tiny, 0, 1});
     d.push_back({0, -tiny, 1});
@@ -99,8 +99,8 @@ int count_bad_rotations(const std::vector<Vec3>& directions) {
           translation_zero)) {
       if (++failures <= 10) {
         ADD_FAILURE() << "direction " << d.x << ", " << d.y << ", " << d.z
-                      << ": |R R^T - I| = " << worst << ", det = " << det
-                      << ", direction goes to " << str(image);
+                      << ": |R R^T - I| = " << worst << ", det = " << det << ", direction goes to "
+                      << str(image);
       }
     }
   }

@@ -83,7 +83,8 @@ long double distance_to_edges(const Case& k) {
   if (denom == 0.0L) return INFINITY;
   const long double t = dot(n, sub(a, o)) / denom;
   const LVec p{o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]};
-  return std::min({segment_distance(p, a, b), segment_distance(p, b, c), segment_distance(p, c, a)});
+  return std::min(
+      {segment_distance(p, a, b), segment_distance(p, b, c), segment_distance(p, c, a)});
 }
 
 using Test = std::function<std::optional<TriangleHit>(const Case&)>;
@@ -101,15 +102,15 @@ void compare_with_world(const Test& candidate, const char* name) {
       if (distance_to_edges(k) < kEdgeBand) {
         ++near_edge_disagreements;
       } else if (++disagreements <= 5) {
-        ADD_FAILURE() << name << " case " << i << ": world says " << (ref ? "hit" : "miss")
-                      << ", " << name << " says " << (got ? "hit" : "miss")
+        ADD_FAILURE() << name << " case " << i << ": world says " << (ref ? "hit" : "miss") << ", "
+                      << name << " says " << (got ? "hit" : "miss")
                       << ", distance to the nearest edge " << double(distance_to_edges(k));
       }
       continue;
     }
     if (ref && got) {
-      const bool same = std::abs(ref->t - got->t) <= kAgree && std::abs(ref->u - got->u) <= kAgree &&
-                        std::abs(ref->v - got->v) <= kAgree;
+      const bool same = std::abs(ref->t - got->t) <= kAgree &&
+                        std::abs(ref->u - got->u) <= kAgree && std::abs(ref->v - got->v) <= kAgree;
       if (!same && ++value_mismatches <= 5) {
         ADD_FAILURE() << name << " case " << i << ": world (t, u, v) = (" << ref->t << ", "
                       << ref->u << ", " << ref->v << "), " << name << " = (" << got->t << ", "
@@ -150,7 +151,8 @@ TEST(TriangleTests, KnownAnswers) {
   for (int which = 0; which < 3; ++which) {
     std::optional<TriangleHit> h;
     if (which == 0) h = intersect_triangle_world(down, a, b, c);
-    if (which == 1) h = intersect_triangle_frame(Frame::from_ray(down.origin, down.direction), a, b, c);
+    if (which == 1)
+      h = intersect_triangle_frame(Frame::from_ray(down.origin, down.direction), a, b, c);
     if (which == 2) h = intersect_triangle_watertight(ShearedRay(down), a, b, c);
     ASSERT_TRUE(h) << "test " << which;
     EXPECT_NEAR(h->t, 2.0, 1e-12) << "test " << which;

@@ -11,8 +11,8 @@
 #include "scene/scene_json.hpp"
 #include "support/images.hpp"
 #include "support/paths.hpp"
-#include "trace/ray_tree.hpp"
 #include "support/trace_sample.hpp"
+#include "trace/ray_tree.hpp"
 
 namespace raystep {
 namespace {

@@ -1,12 +1,13 @@
 // SPEC 4, the unpolarised Fresnel reflectance. The engine computes the cosine (s/p amplitude)
 // form; SPEC writes the angle form. Known answers: ((n1 - n2) / (n1 + n2))^2 at normal
 // incidence, 1 at grazing incidence, 0 between equal indices, and the two forms agree.
+#include "optics/fresnel.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "optics/fresnel.hpp"
 #include "optics/refract.hpp"
 
 namespace raystep {
@@ -20,7 +21,7 @@ double cos_transmitted(double n1, double n2, double cos1) {
 
 TEST(optics_fresnel, NormalIncidence) {
   for (const auto& [n1, n2] : {std::pair{1.0, 1.5}, std::pair{1.5, 1.0}, std::pair{1.0, 1.33},
-                              std::pair{1.33, 2.4}, std::pair{1.0, 4.0}}) {
+                               std::pair{1.33, 2.4}, std::pair{1.0, 4.0}}) {
     const double want = std::pow((n1 - n2) / (n1 + n2), 2);
     EXPECT_NEAR(fresnel_unpolarised(n1, n2, 1.0, 1.0), want, 1e-15) << n1 << " " << n2;
     // The same through refract() at normal incidence.
@@ -52,7 +53,8 @@ TEST(optics_fresnel, TendsToOneAtGrazingIncidence) {
 
 TEST(optics_fresnel, ZeroBetweenEqualIndices) {
   // No boundary, no reflection: what lets a pane of index 1 pass Part per surface (shadows).
-  for (double cos1 : {1.0, 0.7, 0.2, 0.01}) EXPECT_EQ(fresnel_unpolarised(1.0, 1.0, cos1, cos1), 0.0);
+  for (double cos1 : {1.0, 0.7, 0.2, 0.01})
+    EXPECT_EQ(fresnel_unpolarised(1.0, 1.0, cos1, cos1), 0.0);
 }
 
 TEST(optics_fresnel, CosineFormEqualsAngleForm) {
@@ -62,7 +64,8 @@ TEST(optics_fresnel, CosineFormEqualsAngleForm) {
   for (int k = 0; k < 10000; ++k) {
     const double n1 = index(rng), n2 = index(rng), a1 = angle(rng);
     const double s2 = n1 / n2 * std::sin(a1);
-    if (s2 >= 1.0 || std::abs(n1 - n2) < 1e-6) continue;  // TIR, or no boundary (0/0 in the angle form)
+    if (s2 >= 1.0 || std::abs(n1 - n2) < 1e-6)
+      continue;  // TIR, or no boundary (0/0 in the angle form)
     const double a2 = std::asin(s2);
     const double f = fresnel_unpolarised(n1, n2, std::cos(a1), std::cos(a2));
     ASSERT_NEAR(f, fresnel_unpolarised_angles(a1, a2), 1e-12) << n1 << " " << n2 << " " << a1;

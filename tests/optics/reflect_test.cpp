@@ -2,12 +2,12 @@
 // reflection equals the angle of incidence, R lies in the plane of I and N, |R| = 1 and the
 // tangential part of I is kept. And the ray-frame form of the original, reflect_in_frame(N),
 // is the same formula with I = (0, 0, 1).
+#include "optics/reflect.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "optics/reflect.hpp"
 
 #include "support/random.hpp"
 

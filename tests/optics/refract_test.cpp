@@ -1,11 +1,11 @@
 // SPEC 4, refraction by Snell's law n1 sin a1 = n2 sin a2, T = eta I + (eta cos1 - cos2) N,
 // and total internal reflection beyond the critical angle asin(n2 / n1).
+#include "optics/refract.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
-
-#include "optics/refract.hpp"
 
 #include "support/random.hpp"
 

@@ -3,6 +3,8 @@
 //   refraction: Kr + Kt = Part = 1 - Ka - Kd - Ks, split by Fresnel; index above 10000: a
 //               metal, Kr = Part only; total internal reflection: Kr = Part only.
 //   simple:     Kr, Kt the material's own; the transmitted ray keeps the direction +Z.
+#include "optics/transparency.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include "optics/fresnel.hpp"
 #include "optics/reflect.hpp"
 #include "optics/refract.hpp"
-#include "optics/transparency.hpp"
 
 namespace raystep {
 namespace {
@@ -59,7 +60,8 @@ TEST(optics_transparency, RefractionModelSplitsPartByFresnel) {
     ASSERT_NEAR(glm::length(*s.transmitted), 1.0, 1e-12);
   }
   // Normal incidence into glass: F = 0.04, so Kr = 0.032 and Kt = 0.768.
-  const auto s = secondary_rays_in_frame(TransparencyModel::refraction, m, {0.0, 0.0, -1.0}, 1.0, 1.5);
+  const auto s =
+      secondary_rays_in_frame(TransparencyModel::refraction, m, {0.0, 0.0, -1.0}, 1.0, 1.5);
   EXPECT_NEAR(s.kr, 0.8 * 0.04, 1e-15);
   EXPECT_NEAR(s.kt, 0.8 * 0.96, 1e-15);
 }
@@ -67,7 +69,8 @@ TEST(optics_transparency, RefractionModelSplitsPartByFresnel) {
 TEST(optics_transparency, MetalReflectsPartOnly) {
   const Material m = glassy();
   for (double index : {10000.5, 1e5, 1e6}) {
-    const auto s = secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(0.4), 1.0, index);
+    const auto s =
+        secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(0.4), 1.0, index);
     EXPECT_TRUE(s.metal) << index;
     EXPECT_NEAR(s.kr, 0.8, 1e-15);
     EXPECT_EQ(s.kt, 0.0);
@@ -75,7 +78,8 @@ TEST(optics_transparency, MetalReflectsPartOnly) {
     EXPECT_NEAR(glm::length(s.reflected - reflect_in_frame(normal_at(0.4))), 0.0, 1e-15);
   }
   // "Above 10000": an index of exactly 10000 is still a dielectric.
-  const auto s = secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(0.4), 1.0, 10000.0);
+  const auto s =
+      secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(0.4), 1.0, 10000.0);
   EXPECT_FALSE(s.metal);
   EXPECT_TRUE(s.transmitted);
   EXPECT_NEAR(s.kr + s.kt, 0.8, 1e-12);
@@ -85,7 +89,8 @@ TEST(optics_transparency, TotalInternalReflectionGivesPartToReflection) {
   const Material m = glassy();
   const double c = *critical_angle(1.5, 1.0);
   for (double a : {c + 1e-6, c + 0.1, 1.5}) {
-    const auto s = secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(a), 1.5, 1.0);
+    const auto s =
+        secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(a), 1.5, 1.0);
     EXPECT_TRUE(s.total_internal_reflection) << a;
     EXPECT_FALSE(s.metal);
     EXPECT_NEAR(s.kr, 0.8, 1e-15);
@@ -94,7 +99,8 @@ TEST(optics_transparency, TotalInternalReflectionGivesPartToReflection) {
     EXPECT_FALSE(s.fresnel);
   }
   // Just inside the critical angle there is a transmitted ray, and F is close to 1.
-  const auto s = secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(c - 1e-6), 1.5, 1.0);
+  const auto s =
+      secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(c - 1e-6), 1.5, 1.0);
   EXPECT_FALSE(s.total_internal_reflection);
   ASSERT_TRUE(s.fresnel);
   EXPECT_GT(*s.fresnel, 0.9);
@@ -105,7 +111,8 @@ TEST(optics_transparency, OpaqueMaterialSendsNoRays) {
   // The defaults 0.1 + 0.7 + 0.2 leave Part = 0 (not 1e-17).
   const Material m;
   EXPECT_EQ(m.part(), 0.0);
-  const auto s = secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(0.2), 1.0, 1.5);
+  const auto s =
+      secondary_rays_in_frame(TransparencyModel::refraction, m, normal_at(0.2), 1.0, 1.5);
   EXPECT_EQ(s.kr, 0.0);
   EXPECT_EQ(s.kt, 0.0);
   EXPECT_FALSE(s.transmitted);
@@ -130,7 +137,8 @@ TEST(optics_transparency, SimpleModelUsesTheTrianglesOwnCoefficients) {
   // No kt, no transmitted ray.
   Material mirror = m;
   mirror.kt = 0.0;
-  const auto s = secondary_rays_in_frame(TransparencyModel::simple, mirror, normal_at(0.5), 1.0, 1.5);
+  const auto s =
+      secondary_rays_in_frame(TransparencyModel::simple, mirror, normal_at(0.5), 1.0, 1.5);
   EXPECT_EQ(s.kr, 0.3);
   EXPECT_FALSE(s.transmitted);
 }

@@ -9,9 +9,8 @@
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
-#include "support/paths.hpp"
-
 #include "support/images.hpp"
+#include "support/paths.hpp"
 
 namespace raystep {
 namespace {

@@ -11,16 +11,16 @@
 #include "render/tracer.hpp"
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
-#include "support/paths.hpp"
-
 #include "support/images.hpp"
+#include "support/paths.hpp"
 
 namespace raystep {
 namespace {
 
 // The lesson-1 scene at 80x60 (small, so the brute-force search stays quick).
 Scene lesson_scene() {
-  SceneDescription d = load_scene_description(test::source_path("lessons/01-primary-rays/scene.json"));
+  SceneDescription d =
+      load_scene_description(test::source_path("lessons/01-primary-rays/scene.json"));
   d.camera.width = 80;
   d.camera.height = 60;
   return build_scene(d);
@@ -60,7 +60,8 @@ TEST_F(StageEquality, FramesEqualsPrimaryPixelForPixel) {
   // Not trivially equal: the picture has the sky and several objects' colours in it.
   int sky = 0;
   for (int y = 0; y < primary.height(); ++y)
-    for (int x = 0; x < primary.width(); ++x) sky += primary.at(x, y) == Color(glm::vec3(scene.background));
+    for (int x = 0; x < primary.width(); ++x)
+      sky += primary.at(x, y) == Color(glm::vec3(scene.background));
   EXPECT_GT(sky, 0);
   EXPECT_LT(sky, primary.width() * primary.height());
 }
@@ -93,7 +94,8 @@ TEST_F(StageEquality, AntialiasingIsTheMeanOfFourSubSamples) {
         // The image stores floats: equal to within float rounding.
         if (glm::length(got - mean) > 1e-6 && ++wrong <= 5) {
           ADD_FAILURE() << "pixel " << x << ", " << y << ": image " << got.r << " " << got.g << " "
-                        << got.b << ", mean of samples " << mean.r << " " << mean.g << " " << mean.b;
+                        << got.b << ", mean of samples " << mean.r << " " << mean.g << " "
+                        << mean.b;
         }
       }
     }

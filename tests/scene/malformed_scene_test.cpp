@@ -245,8 +245,9 @@ TEST(MalformedScene, MissingMeshFileIsReportedByBuild) {
   // named it, and which file it looked for (relative to the scene's folder).
   const std::string folder = test::output_dir("MalformedScene.MissingMeshFile");
   const std::string path = folder + "/scene.json";
-  std::ofstream(path) << replace(R"({ "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]] })",
-                                 R"({ "file": "meshes/nowhere.obj" })");
+  std::ofstream(path) << replace(
+      R"({ "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "triangles": [[0, 1, 2]] })",
+      R"({ "file": "meshes/nowhere.obj" })");
   const SceneDescription d = load_scene_description(path);
   try {
     build_scene(d);

@@ -33,7 +33,10 @@ std::string scene_text(const std::string& moves, const std::string& scene_move) 
 
 TEST(scene_moves, camera_moves_in_the_file_match_the_camera_methods) {
   const auto d = parse_scene_description(
-      scene_text(R"(, "moves": [ { "turn_right": 10 }, { "turn_up": -5 }, { "roll": 3 }, { "move_forward": 1.5 } ])", ""), "m.json");
+      scene_text(
+          R"(, "moves": [ { "turn_right": 10 }, { "turn_up": -5 }, { "roll": 3 }, { "move_forward": 1.5 } ])",
+          ""),
+      "m.json");
   Camera expected = make_camera(parse_scene_description(scene_text("", ""), "m.json").camera);
   constexpr double deg = 3.14159265358979323846 / 180.0;
   expected.turn_right(10 * deg);
@@ -53,7 +56,9 @@ TEST(scene_moves, camera_moves_in_the_file_match_the_camera_methods) {
 TEST(scene_moves, scene_move_turns_objects_and_optionally_lights) {
   const auto still = build_scene(parse_scene_description(scene_text("", ""), "m.json"));
   const auto turned = build_scene(parse_scene_description(
-      scene_text("", R"(, "scene_move": { "transform": [ { "rotate_z": 90 } ], "move_lights": true })"), "m.json"));
+      scene_text("",
+                 R"(, "scene_move": { "transform": [ { "rotate_z": 90 } ], "move_lights": true })"),
+      "m.json"));
   // A rotation by 90 degrees about OZ takes (x, y, z) to (-y, x, z).
   const Vec3 a = still.vertex(0, 0), b = turned.vertex(0, 0);
   EXPECT_NEAR(b.x, -a.y, 1e-12);
@@ -68,15 +73,20 @@ TEST(scene_moves, scene_move_turns_objects_and_optionally_lights) {
 TEST(scene_moves, command_line_flags_equal_the_same_moves_in_the_file) {
   const std::string dir = test::output_dir("scene_moves_cli");
   std::ofstream(dir + "/plain.json") << scene_text("", "");
-  std::ofstream(dir + "/moved.json") << scene_text(R"(, "moves": [ { "turn_right": 8 }, { "move_up": 0.3 } ])",
-                                                   R"(, "scene_move": { "transform": [ { "rotate_y": 30 } ], "move_lights": true })");
+  std::ofstream(dir + "/moved.json") << scene_text(
+      R"(, "moves": [ { "turn_right": 8 }, { "move_up": 0.3 } ])",
+      R"(, "scene_move": { "transform": [ { "rotate_y": 30 } ], "move_lights": true })");
   const std::string raystep = test::bin_path("raystep");
-  auto r = test::run_command(raystep + " render " + dir + "/plain.json -q --stage shadows --turn-right 8 --move-up 0.3 "
-                             "--rotate-y 30 --move-lights -o " + dir + "/flags.exr --save-scene " + dir + "/saved.json");
+  auto r = test::run_command(raystep + " render " + dir +
+                             "/plain.json -q --stage shadows --turn-right 8 --move-up 0.3 "
+                             "--rotate-y 30 --move-lights -o " +
+                             dir + "/flags.exr --save-scene " + dir + "/saved.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = test::run_command(raystep + " render " + dir + "/moved.json -q --stage shadows -o " + dir + "/file.exr");
+  r = test::run_command(raystep + " render " + dir + "/moved.json -q --stage shadows -o " + dir +
+                        "/file.exr");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = test::run_command(raystep + " render " + dir + "/saved.json -q --stage shadows -o " + dir + "/saved.exr");
+  r = test::run_command(raystep + " render " + dir + "/saved.json -q --stage shadows -o " + dir +
+                        "/saved.exr");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Image flags = read_image(dir + "/flags.exr"), file = read_image(dir + "/file.exr"),
               saved = read_image(dir + "/saved.exr");

@@ -2,6 +2,8 @@
 // order, so save(load(save(x))) == save(x) byte for byte: a scene saved by the inspector or by
 // `render --save-scene` can be diffed, and loading it again changes nothing. And loading must
 // read what the file says (spot checks on the lesson-1 scene).
+#include "scene/scene_json.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "scene/build.hpp"
-#include "scene/scene_json.hpp"
 #include "support/paths.hpp"
 
 namespace raystep {
@@ -34,7 +35,8 @@ std::string expect_round_trip(const SceneDescription& d) {
 }
 
 TEST(SceneJson, LessonSceneRoundTrips) {
-  const SceneDescription d = load_scene_description(source_path("lessons/01-primary-rays/scene.json"));
+  const SceneDescription d =
+      load_scene_description(source_path("lessons/01-primary-rays/scene.json"));
   const std::string text = expect_round_trip(d);
   EXPECT_NE(text.find("\"format\": \"raystep-scene\""), std::string::npos);
   EXPECT_NE(text.find("\"version\": 1"), std::string::npos);
@@ -290,7 +292,8 @@ TEST(SceneJson, NormalisedVectorsAreAFixedPointOfSaveAndLoad) {
   const Scene scene = build_scene(d);
   ASSERT_EQ(scene.lights.size(), 1u);
   EXPECT_NEAR(glm::length(scene.lights[0].direction), 1.0, 1e-15);
-  EXPECT_NEAR(glm::length(scene.lights[0].direction - glm::normalize(Vec3{0.3, -1, 0.1})), 0.0, 1e-15);
+  EXPECT_NEAR(glm::length(scene.lights[0].direction - glm::normalize(Vec3{0.3, -1, 0.1})), 0.0,
+              1e-15);
   ASSERT_EQ(scene.vertices.size(), 3u);
   for (const auto& v : scene.vertices) EXPECT_NEAR(glm::length(v.normal), 1.0, 1e-15);
 }

@@ -13,8 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string validate(const std::string& file) {
-  const auto r = test::run_command("/usr/bin/python3 " + test::source_path("tests/support/validate_json.py") + " " +
-                                   test::source_path("docs/scene.schema.json") + " " + file);
+  const auto r =
+      test::run_command("/usr/bin/python3 " + test::source_path("tests/support/validate_json.py") +
+                        " " + test::source_path("docs/scene.schema.json") + " " + file);
   return r.exit_code == 0 ? "" : r.output;
 }
 
@@ -25,9 +26,10 @@ TEST(scene_schema, shipped_and_saved_scenes_validate) {
     if (fs::exists(e.path() / "scene.json")) files.push_back((e.path() / "scene.json").string());
   }
   const std::string dir = test::output_dir("scene_schema");
-  const auto r = test::run_command(test::bin_path("raystep") + " render " + test::source_path("scenes/showcase.json") +
-                                   " --width 8 --height 6 -q --turn-right 5 --rotate-y 10 --move-lights -o " + dir +
-                                   "/x.png --save-scene " + dir + "/saved.json");
+  const auto r = test::run_command(
+      test::bin_path("raystep") + " render " + test::source_path("scenes/showcase.json") +
+      " --width 8 --height 6 -q --turn-right 5 --rotate-y 10 --move-lights -o " + dir +
+      "/x.png --save-scene " + dir + "/saved.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   files.push_back(dir + "/saved.json");
   // The prism's dispersion, as the writer writes it.

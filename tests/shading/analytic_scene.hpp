@@ -29,7 +29,9 @@ inline std::string num(double x) {
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
 }
-inline std::string vec(const Vec3& v) { return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]"; }
+inline std::string vec(const Vec3& v) {
+  return "[" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]";
+}
 
 struct PlaneMaterial {
   Color color{1.0};
@@ -69,7 +71,8 @@ struct PlaneScene {
       << "  \"lights\": [ " << lights << " ],\n"
       << "  \"materials\": [ " << material_json("ground", ground, ground_extra)
       << (extra_materials.empty() ? "" : ", ") << extra_materials << " ],\n"
-      << "  \"objects\": [ { \"name\": \"ground\", \"material\": \"ground\", \"shape\": { \"type\": "
+      << "  \"objects\": [ { \"name\": \"ground\", \"material\": \"ground\", \"shape\": { "
+         "\"type\": "
          "\"plane\", \"center\": [0, 0, 0], \"size\": "
       << num(plane_size) << ", \"divisions\": 1 } }" << (extra_objects.empty() ? "" : ", ")
       << extra_objects << " ] }\n";
@@ -79,28 +82,33 @@ struct PlaneScene {
 };
 
 inline std::string omni_json(const Vec3& position, const Color& intensity) {
-  return "{ \"type\": \"omni\", \"position\": " + vec(position) + ", \"intensity\": " + vec(intensity) + " }";
+  return "{ \"type\": \"omni\", \"position\": " + vec(position) +
+         ", \"intensity\": " + vec(intensity) + " }";
 }
 inline std::string spot_json(const std::string& type, const Vec3& position, const Vec3& direction,
                              double cone_degrees, const Color& intensity) {
-  return "{ \"type\": \"" + type + "\", \"position\": " + vec(position) + ", \"direction\": " +
-         vec(direction) + ", \"cone_degrees\": " + num(cone_degrees) + ", \"intensity\": " +
-         vec(intensity) + " }";
+  return "{ \"type\": \"" + type + "\", \"position\": " + vec(position) +
+         ", \"direction\": " + vec(direction) + ", \"cone_degrees\": " + num(cone_degrees) +
+         ", \"intensity\": " + vec(intensity) + " }";
 }
 // A thin axis-aligned box (closed: a feeler crossing it meets two faces).
 inline std::string box_json(const std::string& material, const Vec3& lo, const Vec3& hi,
                             double index = 1.0) {
-  return "{ \"name\": \"box\", \"material\": \"" + material + "\", \"refraction_index\": " + num(index) +
+  return "{ \"name\": \"box\", \"material\": \"" + material +
+         "\", \"refraction_index\": " + num(index) +
          ", \"shape\": { \"type\": \"box\", \"min\": " + vec(lo) + ", \"max\": " + vec(hi) + " } }";
 }
 // One horizontal sheet at height y, a square of two triangles facing +Y (a single surface).
-inline std::string sheet_json(const std::string& material, double y, double half, double index = 1.0) {
-  return "{ \"name\": \"sheet\", \"material\": \"" + material + "\", \"refraction_index\": " + num(index) +
-         ", \"mesh\": { \"vertices\": [" + vec({-half, y, half}) + ", " + vec({half, y, half}) + ", " +
-         vec({half, y, -half}) + ", " + vec({-half, y, -half}) + "], \"triangles\": [[0, 1, 2], [0, 2, 3]] } }";
+inline std::string sheet_json(const std::string& material, double y, double half,
+                              double index = 1.0) {
+  return "{ \"name\": \"sheet\", \"material\": \"" + material +
+         "\", \"refraction_index\": " + num(index) + ", \"mesh\": { \"vertices\": [" +
+         vec({-half, y, half}) + ", " + vec({half, y, half}) + ", " + vec({half, y, -half}) + ", " +
+         vec({-half, y, -half}) + "], \"triangles\": [[0, 1, 2], [0, 2, 3]] } }";
 }
 
-inline Image render(const Scene& scene, const RenderOptions& options, RenderStats* stats = nullptr) {
+inline Image render(const Scene& scene, const RenderOptions& options,
+                    RenderStats* stats = nullptr) {
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
   RenderStats local;

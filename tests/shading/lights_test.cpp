@@ -2,14 +2,14 @@
 // Lim about Dir) and spot with falloff (1 - angle / Lim inside the cone). First spot_factor()
 // on its own, then rendered: a spot pointing straight down from height h lights a disc of
 // radius h tan(Lim) on the plane below.
+#include "shading/lights.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "shading/analytic_scene.hpp"
-#include "shading/lights.hpp"
-
 #include "support/random.hpp"
 
 namespace raystep {
@@ -48,10 +48,10 @@ TEST(shading_lights, HardSpotIsOneInsideZeroOutside) {
     l.direction = random_unit(rng);
     l.cone = std::uniform_real_distribution<double>(0.05, M_PI / 2)(rng);
     const Vec3 side = perpendicular(l.direction, rng);
-    ASSERT_EQ(spot_factor(l, point_at(l, side, 0.0, 2.0)), 1.0) << k;  // on the axis
+    ASSERT_EQ(spot_factor(l, point_at(l, side, 0.0, 2.0)), 1.0) << k;            // on the axis
     ASSERT_EQ(spot_factor(l, point_at(l, side, l.cone - 1e-7, 2.0)), 1.0) << k;  // just inside
     ASSERT_EQ(spot_factor(l, point_at(l, side, l.cone + 1e-7, 2.0)), 0.0) << k;  // just outside
-    ASSERT_EQ(spot_factor(l, point_at(l, side, M_PI, 2.0)), 0.0) << k;  // behind the spot
+    ASSERT_EQ(spot_factor(l, point_at(l, side, M_PI, 2.0)), 0.0) << k;           // behind the spot
   }
 }
 
@@ -87,14 +87,15 @@ const Color kIntensity{1.0, 0.7, 0.4};
 
 Scene spot_scene(const std::string& type) {
   test::PlaneScene ps;
-  ps.lights = test::spot_json(type, {0.0, kSpotHeight, 0.0}, {0.0, -1.0, 0.0}, kConeDegrees, kIntensity);
+  ps.lights =
+      test::spot_json(type, {0.0, kSpotHeight, 0.0}, {0.0, -1.0, 0.0}, kConeDegrees, kIntensity);
   return ps.build();
 }
 
 TEST(shading_lights, HardSpotLightsADiscOfRadiusHTanLim) {
   const Scene scene = spot_scene("spot");
   ASSERT_EQ(scene.lights.size(), 1u);
-  EXPECT_NEAR(scene.lights[0].cone, kConeDegrees * M_PI / 180.0, 1e-15);  // degrees in the file
+  EXPECT_NEAR(scene.lights[0].cone, kConeDegrees * M_PI / 180.0, 1e-15);      // degrees in the file
   const double radius = kSpotHeight * std::tan(kConeDegrees * M_PI / 180.0);  // 2.309
   for (Stage stage : {Stage::shading, Stage::shadows}) {
     SCOPED_TRACE(stage_name(stage));
@@ -110,8 +111,10 @@ TEST(shading_lights, HardSpotLightsADiscOfRadiusHTanLim) {
         const double r = std::hypot(p.x, p.z);
         const Color got = image.at(x, y);
         const bool is_lit = got.r > 0.0;
-        if (is_lit) lit_max = std::max(lit_max, r), ++lit;
-        else dark_min = std::min(dark_min, r), ++dark;
+        if (is_lit)
+          lit_max = std::max(lit_max, r), ++lit;
+        else
+          dark_min = std::min(dark_min, r), ++dark;
         // Inside: the full diffuse term Kd I cos(theta); outside: black (no ambient light).
         const Color inside = 0.8 * kIntensity * glm::normalize(Vec3(0.0, kSpotHeight, 0.0) - p).y;
         if (std::abs(r - radius) < kPixel) continue;  // the edge pixels may go either way
@@ -122,7 +125,7 @@ TEST(shading_lights, HardSpotLightsADiscOfRadiusHTanLim) {
       }
     }
     EXPECT_EQ(wrong, 0);
-    EXPECT_GT(lit, 500);   // the disc covers pi 2.31^2 / 0.156^2 ~ 690 pixels
+    EXPECT_GT(lit, 500);  // the disc covers pi 2.31^2 / 0.156^2 ~ 690 pixels
     EXPECT_GT(dark, 1500);
     // The edge of the lit disc is at h tan(Lim), within a pixel.
     EXPECT_LE(lit_max, radius + 1e-9);

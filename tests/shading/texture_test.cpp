@@ -5,16 +5,17 @@
 //   mipmap:  averaged over the pixel's footprint: far away, where a pixel covers several
 //            squares, the average of the two colours, and far less variation than nearest.
 // The ground has Ka = 1, Kd = Ks = 0 under ambient light 1, so a pixel is exactly C, the texel.
+#include "shading/texture.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 #include <optional>
+#include <random>
 #include <set>
 #include <tuple>
 
 #include "shading/analytic_scene.hpp"
-#include "shading/texture.hpp"
 #include "support/paths.hpp"
 
 namespace raystep {
@@ -110,7 +111,8 @@ TEST(shading_texture, MipmapSamplerAveragesOverTheFootprint) {
 std::optional<Color> texel_under(const Image& img, const Vec3& p, double size) {
   const double u = (p.x + size / 2) / size, v = (size / 2 - p.z) / size;
   const double tx = u * img.width(), ty = (1.0 - v) * img.height();
-  if (std::abs(tx - std::round(tx)) < 1e-6 || std::abs(ty - std::round(ty)) < 1e-6) return std::nullopt;
+  if (std::abs(tx - std::round(tx)) < 1e-6 || std::abs(ty - std::round(ty)) < 1e-6)
+    return std::nullopt;
   return img.at(int(tx), int(ty));
 }
 
@@ -139,7 +141,8 @@ TEST(shading_texture, NearestRenderShowsTheTexelUnderEachPixel) {
       seen.insert(key(got));
       EXPECT_TRUE(colours.count(key(got))) << x << " " << y << " " << test::str(got);
       if (const auto want = texel_under(img, p, size); want && got != *want && ++wrong <= 5)
-        ADD_FAILURE() << "pixel " << x << ", " << y << ": " << test::str(got) << " expected " << test::str(*want);
+        ADD_FAILURE() << "pixel " << x << ", " << y << ": " << test::str(got) << " expected "
+                      << test::str(*want);
     }
   }
   EXPECT_EQ(wrong, 0);
@@ -156,7 +159,9 @@ TEST(shading_texture, MipmapAtAGreatDistanceIsTheAverage) {
   const Image& img = scene.textures[0].image;
   const Color mean = mean_texel(img);
   const double pixel = 83.0 / 64.0;
-  auto interior = [&](const Vec3& p) { return std::max(std::abs(p.x), std::abs(p.z)) < size / 2 - pixel; };
+  auto interior = [&](const Vec3& p) {
+    return std::max(std::abs(p.x), std::abs(p.z)) < size / 2 - pixel;
+  };
   auto stats = [&](TextureFilter filter, Color* avg) {
     RenderOptions o;
     o.stage = Stage::shading;

@@ -4,12 +4,13 @@
 //   I = Ka Ia C + Kd C I_light cos(theta) + Ks I_light cos^p(alpha),
 // theta the angle between +Y and the direction from P to the light, alpha the angle between
 // that direction and the mirror direction of the view ray. Lights have no distance fall-off.
+#include "shading/whitted.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "shading/analytic_scene.hpp"
-#include "shading/whitted.hpp"
 
 namespace raystep {
 namespace {
@@ -63,10 +64,11 @@ TEST(shading_whitted, DiffuseAtSteepLight) {
   ps.lights = test::omni_json(light, kIntensity);
   const Scene scene = ps.build();
   const Image image = test::render(scene, at(Stage::shadows));
-  EXPECT_EQ(test::count_pixels_off(
-                scene, image, [&](int, int, const Vec3& p) { return 0.8 * kIntensity * cos_theta(p, light); },
-                1e-6),
-            0);
+  EXPECT_EQ(
+      test::count_pixels_off(
+          scene, image,
+          [&](int, int, const Vec3& p) { return 0.8 * kIntensity * cos_theta(p, light); }, 1e-6),
+      0);
 }
 
 TEST(shading_whitted, AmbientAddsKaIaC) {
@@ -83,7 +85,8 @@ TEST(shading_whitted, AmbientAddsKaIaC) {
     const Image image = test::render(scene, at(stage));
     EXPECT_EQ(test::count_pixels_off(scene, image,
                                      [&](int, int, const Vec3& p) {
-                                       return 0.2 * ps.ambient * c + 0.8 * c * kIntensity * cos_theta(p, kLight);
+                                       return 0.2 * ps.ambient * c +
+                                              0.8 * c * kIntensity * cos_theta(p, kLight);
                                      }),
               0);
   }
@@ -92,7 +95,9 @@ TEST(shading_whitted, AmbientAddsKaIaC) {
   dark.lights = "";
   const Scene unlit = dark.build();
   const Image image = test::render(unlit, at(Stage::shadows));
-  EXPECT_EQ(test::count_pixels_off(unlit, image, [&](int, int, const Vec3&) { return 0.2 * ps.ambient * c; }), 0);
+  EXPECT_EQ(test::count_pixels_off(unlit, image,
+                                   [&](int, int, const Vec3&) { return 0.2 * ps.ambient * c; }),
+            0);
 }
 
 TEST(shading_whitted, SpecularHighlightAtTheMirrorPoint) {
@@ -119,13 +124,16 @@ TEST(shading_whitted, SpecularHighlightAtTheMirrorPoint) {
     EXPECT_TRUE(test::near_rel(image.at(mx, my), want, 1e-6))
         << test::str(image.at(mx, my)) << " vs " << test::str(want);
     // Every pixel: the full Phong term, with the mirror direction of its own view ray.
-    const int off = test::count_pixels_off(scene, image, [&](int x, int y, const Vec3& q) {
-      const Vec3 d = scene.camera.ray_through(x + 0.5, y + 0.5).direction;
-      const Vec3 mirror{d.x, -d.y, d.z};
-      const Vec3 l = glm::normalize(light - q);
-      const double ca = std::max(0.0, glm::dot(mirror, l));
-      return 0.3 * kIntensity * std::pow(ca, 50.0) + 0.5 * kIntensity * l.y;
-    }, 1e-6);
+    const int off = test::count_pixels_off(
+        scene, image,
+        [&](int x, int y, const Vec3& q) {
+          const Vec3 d = scene.camera.ray_through(x + 0.5, y + 0.5).direction;
+          const Vec3 mirror{d.x, -d.y, d.z};
+          const Vec3 l = glm::normalize(light - q);
+          const double ca = std::max(0.0, glm::dot(mirror, l));
+          return 0.3 * kIntensity * std::pow(ca, 50.0) + 0.5 * kIntensity * l.y;
+        },
+        1e-6);
     EXPECT_EQ(off, 0);
     // The highlight is the brightest pixel of the image.
     double brightest = 0.0;

@@ -18,7 +18,8 @@ Scene glass_pane() {
     "camera": { "position": [0, 5, 5], "look_at": [0, 0, 0] },
     "materials": [ { "name": "glass", "ka": 0, "kd": 0.1, "ks": 0, "kt": 0.6 } ],
     "objects": [ { "name": "pane", "shape": { "type": "box", "min": [-1, 1, -1], "max": [1, 1.1, 1] },
-                   "material": "glass" } ] })", "pane.json"));
+                   "material": "glass" } ] })",
+                                             "pane.json"));
 }
 
 double through(const Scene& scene, const Accelerator& accel, const Vec3& from) {
@@ -28,7 +29,8 @@ double through(const Scene& scene, const Accelerator& accel, const Vec3& from) {
   q.frame = Frame::from_ray(from, light - from);
   q.t_max = glm::length(light - from);
   TraversalCounts counts;
-  return cast_feeler(scene, accel, TransparencyModel::simple, TriangleTest::frame, q, counts, nullptr)
+  return cast_feeler(scene, accel, TransparencyModel::simple, TriangleTest::frame, q, counts,
+                     nullptr)
       .transmittance;
 }
 
@@ -36,11 +38,12 @@ TEST(shadows_feelers_edges, a_surface_crossed_on_its_diagonal_counts_once) {
   const Scene scene = glass_pane();
   const BruteForce brute(scene, TriangleTest::frame);
   const Bvh bvh(scene);
-  for (const Accelerator* accel : {static_cast<const Accelerator*>(&brute), static_cast<const Accelerator*>(&bvh)}) {
+  for (const Accelerator* accel :
+       {static_cast<const Accelerator*>(&brute), static_cast<const Accelerator*>(&bvh)}) {
     SCOPED_TRACE(accel->name());
-    EXPECT_NEAR(through(scene, *accel, {0.3, 0.0, 0.2}), 0.36, 1e-12);    // inside both faces
-    EXPECT_NEAR(through(scene, *accel, {0.0, 0.0, 0.0}), 0.36, 1e-12);    // on both diagonals
-    EXPECT_NEAR(through(scene, *accel, {0.25, 0.0, -0.25}), 0.36, 1e-12); // on the diagonal x = -z
+    EXPECT_NEAR(through(scene, *accel, {0.3, 0.0, 0.2}), 0.36, 1e-12);     // inside both faces
+    EXPECT_NEAR(through(scene, *accel, {0.0, 0.0, 0.0}), 0.36, 1e-12);     // on both diagonals
+    EXPECT_NEAR(through(scene, *accel, {0.25, 0.0, -0.25}), 0.36, 1e-12);  // on the diagonal x = -z
   }
 }
 

@@ -27,8 +27,10 @@ constexpr double kKa = 0.2, kKd = 0.8;  // ground: Part = 0, no secondary rays
 
 // The pane material: kt = 0.6 for the simple model, and Part = 1 - 0 - 0.2 - 0.2 = 0.6 for
 // the refraction model. An opaque one: kt = 0 and Part = 0.
-const std::string kGlass = R"({ "name": "glass", "color": [1, 1, 1], "ka": 0, "kd": 0.2, "ks": 0.2, "kt": 0.6 })";
-const std::string kOpaque = R"({ "name": "wall", "color": [1, 1, 1], "ka": 0.2, "kd": 0.6, "ks": 0.2 })";
+const std::string kGlass =
+    R"({ "name": "glass", "color": [1, 1, 1], "ka": 0, "kd": 0.2, "ks": 0.2, "kt": 0.6 })";
+const std::string kOpaque =
+    R"({ "name": "wall", "color": [1, 1, 1], "ka": 0.2, "kd": 0.6, "ks": 0.2 })";
 
 test::PlaneScene shadow_scene(const Color& ambient, const std::string& objects) {
   test::PlaneScene ps;
@@ -67,8 +69,9 @@ void expect_transmission(const std::string& objects, TransparencyModel model,
   const Image shadowed = test::render(scene, options(model));
   const Image open = test::render(scene, options(model, Stage::shadows, false));
   // Against the lighting formula times the transmission...
-  EXPECT_EQ(test::count_pixels_off(scene, shadowed,
-                                   [&](int, int, const Vec3& p) { return unshadowed(p, Color(0.0)) * through(p); }),
+  EXPECT_EQ(test::count_pixels_off(
+                scene, shadowed,
+                [&](int, int, const Vec3& p) { return unshadowed(p, Color(0.0)) * through(p); }),
             0);
   // ... and against the same render without feelers, times the transmission.
   int wrong = 0;
@@ -76,26 +79,30 @@ void expect_transmission(const std::string& objects, TransparencyModel model,
     for (int x = 0; x < open.width(); ++x) {
       const Color want = open.at(x, y) * through(test::ground_point(scene, x, y));
       if (!test::near_rel(shadowed.at(x, y), want, 1e-6) && ++wrong <= 3)
-        ADD_FAILURE() << "pixel " << x << ", " << y << ": " << test::str(shadowed.at(x, y)) << " vs "
-                      << test::str(want);
+        ADD_FAILURE() << "pixel " << x << ", " << y << ": " << test::str(shadowed.at(x, y))
+                      << " vs " << test::str(want);
     }
   EXPECT_EQ(wrong, 0);
 }
 
 TEST(shadows_feelers, SimpleModelSheetPassesKt) {
-  expect_transmission(kSheet, TransparencyModel::simple, [](const Vec3&) { return 0.6; }, "sheet");
+  expect_transmission(
+      kSheet, TransparencyModel::simple, [](const Vec3&) { return 0.6; }, "sheet");
 }
 
 TEST(shadows_feelers, SimpleModelClosedBoxPassesKtSquared) {
-  expect_transmission(kBox, TransparencyModel::simple, [](const Vec3&) { return 0.6 * 0.6; }, "box");
+  expect_transmission(
+      kBox, TransparencyModel::simple, [](const Vec3&) { return 0.6 * 0.6; }, "box");
 }
 
 TEST(shadows_feelers, RefractionModelIndexOnePassesPartPerSurface) {
   // Index 1: no boundary, F = 0, each surface passes Part = 0.6.
-  expect_transmission(test::box_json("glass", {-50.0, 5.0, -50.0}, {50.0, 5.1, 50.0}, 1.0),
-                      TransparencyModel::refraction, [](const Vec3&) { return 0.36; }, "box n=1");
-  expect_transmission(test::sheet_json("glass", 5.0, 50.0, 1.0), TransparencyModel::refraction,
-                      [](const Vec3&) { return 0.6; }, "sheet n=1");
+  expect_transmission(
+      test::box_json("glass", {-50.0, 5.0, -50.0}, {50.0, 5.1, 50.0}, 1.0),
+      TransparencyModel::refraction, [](const Vec3&) { return 0.36; }, "box n=1");
+  expect_transmission(
+      test::sheet_json("glass", 5.0, 50.0, 1.0), TransparencyModel::refraction,
+      [](const Vec3&) { return 0.6; }, "sheet n=1");
 }
 
 TEST(shadows_feelers, RefractionModelGlassPassesPartTimesOneMinusFresnel) {
@@ -119,18 +126,23 @@ TEST(shadows_feelers, OpaqueBlockerLeavesOnlyAmbient) {
   for (TransparencyModel model : {TransparencyModel::simple, TransparencyModel::refraction}) {
     for (const double index : {1.0, 1.5}) {
       SCOPED_TRACE(testing::Message() << "model " << int(model) << " index " << index);
-      const Scene scene =
-          shadow_scene(ambient, test::box_json("wall", {-50.0, 5.0, -50.0}, {50.0, 5.1, 50.0}, index)).build();
+      const Scene scene = shadow_scene(ambient, test::box_json("wall", {-50.0, 5.0, -50.0},
+                                                               {50.0, 5.1, 50.0}, index))
+                              .build();
       const Image image = test::render(scene, options(model));
-      EXPECT_EQ(test::count_pixels_off(scene, image, [&](int, int, const Vec3&) { return kKa * ambient * kGround; }),
+      EXPECT_EQ(test::count_pixels_off(
+                    scene, image, [&](int, int, const Vec3&) { return kKa * ambient * kGround; }),
                 0);
     }
   }
   // A metal (index above 10000) is opaque to feelers in the refraction model even with Part.
   const Scene metal =
-      shadow_scene(ambient, test::box_json("glass", {-50.0, 5.0, -50.0}, {50.0, 5.1, 50.0}, 1e5)).build();
+      shadow_scene(ambient, test::box_json("glass", {-50.0, 5.0, -50.0}, {50.0, 5.1, 50.0}, 1e5))
+          .build();
   const Image image = test::render(metal, options(TransparencyModel::refraction));
-  EXPECT_EQ(test::count_pixels_off(metal, image, [&](int, int, const Vec3&) { return kKa * ambient * kGround; }), 0);
+  EXPECT_EQ(test::count_pixels_off(metal, image,
+                                   [&](int, int, const Vec3&) { return kKa * ambient * kGround; }),
+            0);
 }
 
 // Does the segment p -> q meet the axis-aligned box [lo, hi]? (The slab test.)
@@ -171,8 +183,8 @@ TEST(shadows_feelers, SmallOpaqueBoxCastsItsShadow) {
         const Color want = surely_in ? kKa * ambient * kGround : unshadowed(p, ambient);
         (surely_in ? shadowed : lit)++;
         if (!test::near_rel(image.at(x, y), want, 1e-6) && ++wrong <= 3)
-          ADD_FAILURE() << "pixel " << x << ", " << y << (surely_in ? " (shadow)" : " (lit)") << ": "
-                        << test::str(image.at(x, y)) << " vs " << test::str(want);
+          ADD_FAILURE() << "pixel " << x << ", " << y << (surely_in ? " (shadow)" : " (lit)")
+                        << ": " << test::str(image.at(x, y)) << " vs " << test::str(want);
       }
     EXPECT_EQ(wrong, 0);
     // The shadow is the box seen from the light, scaled by 10 / (10 - 5.5 .. 5): ~2 x 2 units.
@@ -184,8 +196,10 @@ TEST(shadows_feelers, SmallOpaqueBoxCastsItsShadow) {
 TEST(shadows_feelers, NoShadowsOptionEqualsStageShading) {
   // options.shadows = false at stage shadows sends no feelers: the picture of stage shading,
   // bit for bit, however much the feelers would have darkened it.
-  const Scene scene = shadow_scene(Color(0.3), kBox + ", " + test::box_json("wall", {-0.5, 5.0, -0.5}, {0.5, 5.5, 0.5}))
-                          .build();
+  const Scene scene =
+      shadow_scene(Color(0.3),
+                   kBox + ", " + test::box_json("wall", {-0.5, 5.0, -0.5}, {0.5, 5.5, 0.5}))
+          .build();
   for (TransparencyModel model : {TransparencyModel::simple, TransparencyModel::refraction}) {
     const Image off = test::render(scene, options(model, Stage::shadows, false));
     const Image shading = test::render(scene, options(model, Stage::shading));

@@ -28,7 +28,8 @@ const Scene& showcase() {
 
 // Pixels of the 100x75 showcase: the glass ball, the mirror ball, the bunny, the floor, the sky,
 // the crate's edge.
-const std::vector<std::pair<int, int>> kPixels = {{84, 45}, {21, 35}, {50, 33}, {50, 70}, {50, 5}, {28, 40}};
+const std::vector<std::pair<int, int>> kPixels = {{84, 45}, {21, 35}, {50, 33},
+                                                  {50, 70}, {50, 5},  {28, 40}};
 
 void expect_terms_add_up(const RayTree& tree, Stage stage) {
   for (const RayNode& n : tree.rays) {
@@ -54,9 +55,11 @@ void expect_terms_add_up(const RayTree& tree, Stage stage) {
     for (int c : n.children) {
       const RayNode& child = tree.rays[c];
       if (child.start.kind == RayKind::reflected) {
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.reflected[k], n.secondary->kr * child.result.color[k], 1e-12);
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(r.reflected[k], n.secondary->kr * child.result.color[k], 1e-12);
       } else if (child.start.kind == RayKind::refracted) {
-        for (int k = 0; k < 3; ++k) EXPECT_NEAR(r.transmitted[k], n.secondary->kt * child.result.color[k], 1e-12);
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(r.transmitted[k], n.secondary->kt * child.result.color[k], 1e-12);
       }
     }
   }
@@ -92,13 +95,15 @@ TEST_P(RayTreeStages, root_equals_rendered_pixel_and_terms_add_up) {
     }
     const Color value = Tracer::combine(colors.data(), points.count);
     const Color rendered = image.at(x, y);
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(static_cast<float>(value[k]), static_cast<float>(rendered[k])) << x << "," << y;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(static_cast<float>(value[k]), static_cast<float>(rendered[k])) << x << "," << y;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(trace, RayTreeStages,
-                         ::testing::Combine(::testing::Values(Stage::primary, Stage::frames, Stage::reflection,
-                                                              Stage::refraction, Stage::shading, Stage::shadows,
+                         ::testing::Combine(::testing::Values(Stage::primary, Stage::frames,
+                                                              Stage::reflection, Stage::refraction,
+                                                              Stage::shading, Stage::shadows,
                                                               Stage::hierarchies),
                                             ::testing::Bool()));
 
@@ -111,7 +116,8 @@ TEST(trace_recorder, records_every_kind_of_ray_and_the_spheres_tested) {
   const Tracer tracer(scene, *accel, options, textures);
   RayTreeRecorder recorder;
   RayCounts counts;
-  tracer.sample(84.5, 45.5, counts, &recorder);  // the glass ball: reflected, refracted, shadow rays
+  tracer.sample(84.5, 45.5, counts,
+                &recorder);  // the glass ball: reflected, refracted, shadow rays
   const RayTree tree = recorder.take();
   std::set<RayKind> kinds;
   for (const auto& n : tree.rays) kinds.insert(n.start.kind);
@@ -120,7 +126,8 @@ TEST(trace_recorder, records_every_kind_of_ray_and_the_spheres_tested) {
   EXPECT_GT(tree.root().triangles_tested, 0u);
   ASSERT_TRUE(tree.root().secondary.has_value());
   EXPECT_TRUE(tree.root().secondary->fresnel.has_value());
-  EXPECT_NEAR(tree.root().secondary->kr + tree.root().secondary->kt, tree.root().secondary->part, 1e-12);
+  EXPECT_NEAR(tree.root().secondary->kr + tree.root().secondary->kt, tree.root().secondary->part,
+              1e-12);
 }
 
 // The command: a file that validates against the schema, whose values equal an EXR render's.
@@ -128,15 +135,17 @@ TEST(trace_command, output_validates_and_equals_the_render) {
   const std::string dir = test::output_dir("trace_command");
   const std::string scene = test::source_path("lessons/01-primary-rays/scene.json");
   const std::string common = " --stage shadows --width 64 --height 48 --aa";
-  auto r = test::run_command(test::bin_path("raystep") + " render " + scene + common + " -q -o " + dir + "/image.exr");
+  auto r = test::run_command(test::bin_path("raystep") + " render " + scene + common + " -q -o " +
+                             dir + "/image.exr");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = test::run_command(test::bin_path("raystep") + " trace " + scene + common +
                         " --pixel 10,40 --pixel 30,20 --region 0,0,2,1 -o " + dir + "/tree.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("8 pixel(s)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("bytes"), std::string::npos) << r.output;
-  r = test::run_command("/usr/bin/python3 " + test::source_path("tests/support/validate_json.py") + " " +
-                        test::source_path("docs/ray-tree.schema.json") + " " + dir + "/tree.json");
+  r = test::run_command("/usr/bin/python3 " + test::source_path("tests/support/validate_json.py") +
+                        " " + test::source_path("docs/ray-tree.schema.json") + " " + dir +
+                        "/tree.json");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 
   const Image image = read_image(dir + "/image.exr");
