@@ -1,17 +1,12 @@
 #include "render/material_warnings.hpp"
 
-#include <cstdio>
 #include <variant>
+
+#include "core/number_words.hpp"
 
 namespace raystep {
 
 namespace {
-
-std::string number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
 
 // The objects that show a material: as their own, as a plane's checker cells, or on some of
 // an inline mesh's triangles. Split by the refraction model's metal rule.
@@ -60,8 +55,8 @@ std::string listed(const std::vector<std::string>& names) {
 
 // "kr 0.8", "kt 0.7", "kr 0.1 and kt 0.85": what the material sets that the model ignores.
 std::string set_coefficients(const Material& m) {
-  if (m.kr > 0.0 && m.kt > 0.0) return "kr " + number(m.kr) + " and kt " + number(m.kt);
-  return m.kr > 0.0 ? "kr " + number(m.kr) : "kt " + number(m.kt);
+  if (m.kr > 0.0 && m.kt > 0.0) return "kr " + number_words(m.kr) + " and kt " + number_words(m.kt);
+  return m.kr > 0.0 ? "kr " + number_words(m.kr) : "kt " + number_words(m.kt);
 }
 
 // Under --transparency refraction: what the material's kr and kt ask for, against what Part
@@ -75,15 +70,15 @@ std::string under_refraction(const Material& m, const Users& users) {
   const double part = m.part();
   if (part <= 0.0) {
     return ignored +
-           ", here 0: it renders opaque. Write ka + kd + ks = " + number(1.0 - m.kr - m.kt) +
-           " to leave Part = " + number(m.kr + m.kt) +
+           ", here 0: it renders opaque. Write ka + kd + ks = " + number_words(1.0 - m.kr - m.kt) +
+           " to leave Part = " + number_words(m.kr + m.kt) +
            (m.kt > 0.0 ? ""
                        : " and give its objects \"refraction_index\" above 10000 (a metal, "
                          "e.g. 100000) for a mirror") +
            ", or render with --transparency simple";
   }
   if (m.kt <= 0.0 && !users.clear.empty()) {
-    return ignored + " (" + number(part) + "), split by Fresnel and mostly transmitted on " +
+    return ignored + " (" + number_words(part) + "), split by Fresnel and mostly transmitted on " +
            listed(users.clear) +
            " (refraction_index at most 10000): it renders as clear glass, not a mirror. For a "
            "mirror give " +
@@ -92,7 +87,8 @@ std::string under_refraction(const Material& m, const Users& users) {
            "simple";
   }
   if (m.kt > 0.0 && !users.metals.empty()) {
-    return ignored + " (" + number(part) + "), all of it reflected on " + listed(users.metals) +
+    return ignored + " (" + number_words(part) + "), all of it reflected on " +
+           listed(users.metals) +
            " (refraction_index above 10000, a metal): it renders as a mirror and nothing "
            "shows through. For glass give " +
            (users.metals.size() > 1 ? "them" : "it") +
@@ -107,12 +103,12 @@ std::string under_simple(const Material& m, const Users& users) {
   if (part <= 0.0 || m.kr > 0.0 || m.kt > 0.0) return "";
   std::string instead;
   if (users.clear.empty())
-    instead = "\"kr\": " + number(part) + " for the mirror";
+    instead = "\"kr\": " + number_words(part) + " for the mirror";
   else if (users.metals.empty())
-    instead = "\"kt\": " + number(part) + " for glass (or \"kr\" for a mirror)";
+    instead = "\"kt\": " + number_words(part) + " for glass (or \"kr\" for a mirror)";
   else
-    instead = "\"kt\" for glass, \"kr\" for a mirror, together at most " + number(part);
-  return "Part = 1 - ka - kd - ks = " + number(part) +
+    instead = "\"kt\" for glass, \"kr\" for a mirror, together at most " + number_words(part);
+  return "Part = 1 - ka - kd - ks = " + number_words(part) +
          " is ignored by --transparency simple, which reflects kr and transmits kt, both 0 "
          "here: it renders opaque. Write " +
          instead + ", or render with --transparency refraction";

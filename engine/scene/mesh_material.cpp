@@ -2,20 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.hpp"
+#include "core/number_words.hpp"
 #include "scene/limits.hpp"
 
 namespace raystep {
 
 namespace {
-
-std::string number_words(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
-  return buffer;
-}
 
 std::string color_words(const Color& c) {
   return "[" + number_words(c.r) + ", " + number_words(c.g) + ", " + number_words(c.b) + "]";
