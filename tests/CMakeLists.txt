@@ -5,6 +5,11 @@ include(GoogleTest)
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # Plug-ins are built on their own (below), not into the suite.
 list(FILTER test_sources EXCLUDE REGEX "/lessons/(mistakes/|engine_as_student|written_by_a_student)")
+# The POV-Ray comparison needs the bench's exporter, raystep-pov-export: without the bench (the
+# sanitizer and fuzz builds) there is nothing for it to run.
+if(NOT RAYSTEP_BUILD_BENCH)
+  list(FILTER test_sources EXCLUDE REGEX "/cli/looks_like_povray_test\\.cpp$")
+endif()
 add_executable(raystep_tests ${test_sources})
 target_link_libraries(raystep_tests PRIVATE raystep::engine GTest::gtest GTest::gtest_main)
 target_include_directories(raystep_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
@@ -14,9 +19,8 @@ target_compile_definitions(raystep_tests PRIVATE
   RAYSTEP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   RAYSTEP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(raystep_tests raystep)
-# tests/cli/looks_like_povray_test.cpp hands scenes to POV-Ray through the bench's exporter.
 if(RAYSTEP_BUILD_BENCH)
-  add_dependencies(raystep_tests raystep-pov-export)
+  add_dependencies(raystep_tests raystep-pov-export)  # for looks_like_povray_test.cpp
 endif()
 # Discovered at test time, not build time, so a build never runs the tests.
 gtest_discover_tests(raystep_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
