@@ -9,10 +9,12 @@ find_package(VTK 9 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   InteractionStyle IOImage IOXML)
 
-# The inspector without its main(): the test executable below links it too.
-add_library(raystep_inspect_lib STATIC
-  tree_reader.cpp tree_compare.cpp scene_link.cpp drawing.cpp layers.cpp compare_layer.cpp
-  export_vtp.cpp view.cpp)
+# The inspector without its main(): the test executable below links it too. Every source of
+# this folder but the program's own two, so a new file of the inspector needs no line here.
+file(GLOB inspect_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM inspect_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/display.cpp)
+add_library(raystep_inspect_lib STATIC ${inspect_sources})
 target_include_directories(raystep_inspect_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raystep_inspect_lib PUBLIC raystep::engine ${VTK_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS raystep_inspect_lib MODULES ${VTK_LIBRARIES})
