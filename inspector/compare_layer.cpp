@@ -253,7 +253,11 @@ std::string CompareOverlay::summary() const {
     return out + "  not this pixel: the comparison is of pixel " + std::to_string(p.comparison.x) +
            "," + std::to_string(p.comparison.y) + "\n";
   }
-  return out + describe_difference(p.comparison.difference, p.comparison.label) + "\n";
+  for (const auto& o : p.comparison.options) out += "  " + o + "\n";
+  return out +
+         describe_difference(p.comparison.difference, p.comparison.label,
+                             p.comparison.first_label) +
+         "\n";
 }
 
 }  // namespace raystep::inspect

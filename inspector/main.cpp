@@ -58,6 +58,7 @@ struct Args {
   bool print_panel = false;
   std::string compare;
   std::string compare_label = "yours";
+  std::string label = "the engine's";
 };
 
 // --kind: "all", or one kind of ray.
@@ -165,9 +166,11 @@ int run(const Args& a) {
     for (const auto& message : second_warnings) std::cerr << "warning: " << message << "\n";
     comparison =
         match_comparison(tree, tree.pixels[pixel_index], std::move(second), a.compare_label);
+    comparison->first_label = a.label;
     std::cout << "compared with " << comparison->label << " (" << a.compare << "), pixel "
-              << comparison->x << "," << comparison->y << ":\n"
-              << describe_difference(comparison->difference, comparison->label) << "\n";
+              << comparison->x << "," << comparison->y << ":\n";
+    for (const auto& o : comparison->options) std::cout << "  " << o << "\n";
+    std::cout << describe_difference(comparison->difference, comparison->label, a.label) << "\n";
     o.compare = &*comparison;
   }
 
@@ -280,6 +283,8 @@ int main(int argc, char** argv) {
   app.add_option("--compare", a.compare,
                  "A second ray tree of the same pixel (yours), drawn over the first, dashed");
   app.add_option("--compare-label", a.compare_label, "What the legend calls the second tree")
+      ->capture_default_str();
+  app.add_option("--label", a.label, "What the comparison calls the first tree")
       ->capture_default_str();
   // For tests: programmatic clicks and the projected positions of what is drawn.
   app.add_option("--click-at", a.click_at,

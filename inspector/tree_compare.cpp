@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "optics/transparency.hpp"
+#include "render/stage.hpp"
+#include "shading/texture.hpp"
 
 namespace raystep::inspect {
 
@@ -132,11 +135,44 @@ std::optional<RayDifference> compare_rays(const RayNode& a, const RayNode& b) {
       .field("attenuation", a.result.attenuation, b.result.attenuation)
       .field("colour", a.result.color, b.result.color)
       .field("children", static_cast<uint64_t>(a.children.size()),
-             static_cast<uint64_t>(b.children.size()))
-      .field("spheres tested", static_cast<uint64_t>(a.spheres_tested.size()),
-             static_cast<uint64_t>(b.spheres_tested.size()))
+             static_cast<uint64_t>(b.children.size()));
+  return w.take();
+}
+
+// How the accelerator found the hit, not what was hit: two accelerators (or sphere orders) give
+// the same rays by different amounts of work, so these are compared apart from the physics.
+std::optional<RayDifference> compare_traversal(const RayNode& a, const RayNode& b) {
+  FieldWalk w;
+  w.field("spheres tested", static_cast<uint64_t>(a.spheres_tested.size()),
+          static_cast<uint64_t>(b.spheres_tested.size()))
       .field("triangles tested", a.triangles_tested, b.triangles_tested);
   return w.take();
+}
+
+// The first ray (sample by sample, id by id) where `compare` finds a difference.
+template <class Compare>
+std::optional<RayDifference> first_difference(const PixelTree& first, const PixelTree& second,
+                                              Compare compare) {
+  const size_t samples = std::min(first.samples.size(), second.samples.size());
+  for (size_t s = 0; s < samples; ++s) {
+    const auto& a = first.samples[s].rays;
+    const auto& b = second.samples[s].rays;
+    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+      if (auto r = compare(a[i], b[i])) {
+        r->ray = NodeRef{static_cast<int>(s), static_cast<int>(i)};
+        return r;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// "  LABEL   VALUE" lines for the two trees, the labels padded to one width.
+std::string two_values(const std::string& second_label, const std::string& second,
+                       const std::string& first_label, const std::string& first) {
+  const size_t width = std::max(second_label.size(), first_label.size()) + 1;
+  return "\n    " + second_label + std::string(width - second_label.size(), ' ') + second +
+         "\n    " + first_label + std::string(width - first_label.size(), ' ') + first;
 }
 
 }  // namespace
@@ -155,35 +191,53 @@ TreeDifference compare_pixels(const PixelTree& first, const PixelTree& second) {
                std::to_string(b) + " against " + std::to_string(a);
     }
   }
-  for (size_t s = 0; s < samples; ++s) {
-    const auto& a = first.samples[s].rays;
-    const auto& b = second.samples[s].rays;
-    for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-      if (auto r = compare_rays(a[i], b[i])) {
-        r->ray = NodeRef{static_cast<int>(s), static_cast<int>(i)};
-        d.first = std::move(r);
-        return d;
-      }
-    }
-  }
+  d.first = first_difference(first, second, compare_rays);
+  if (!d.first) d.traversal = first_difference(first, second, compare_traversal);
   return d;
 }
 
-std::string describe_difference(const TreeDifference& d, const std::string& label) {
-  if (d.same()) return "  the trees agree, ray by ray";
+std::string describe_difference(const TreeDifference& d, const std::string& label,
+                                const std::string& first_label) {
   std::string out;
   if (d.first) {
     const RayDifference& r = *d.first;
-    const std::string engine = "the engine's";
-    const size_t width = std::max(label.size(), engine.size()) + 1;
     out = "  first differing ray " + std::to_string(r.ray.id) + " (sample " +
-          std::to_string(r.ray.sample) + "): " + r.field + "\n    " + label +
-          std::string(width - label.size(), ' ') + r.second + "\n    " + engine +
-          std::string(width - engine.size(), ' ') + r.first;
+          std::to_string(r.ray.sample) + "): " + r.field +
+          two_values(label, r.second, first_label, r.first);
+  } else if (d.note.empty()) {
+    out = "  the trees agree, ray by ray";
   } else {
     out = "  no ray present in both differs";
   }
-  if (!d.note.empty()) out += "\n  " + d.note + " (" + label + " against the engine's)";
+  if (!d.note.empty()) out += "\n  " + d.note + " (" + label + " against " + first_label + ")";
+  if (d.traversal) {
+    const RayDifference& r = *d.traversal;
+    out += "\n  the same rays found by other work: ray " + std::to_string(r.ray.id) + " (sample " +
+           std::to_string(r.ray.sample) + "), " + r.field +
+           two_values(label, r.second, first_label, r.first);
+  }
+  return out;
+}
+
+std::vector<std::string> option_differences(const TreeFile& first, const TreeFile& second) {
+  std::vector<std::string> out;
+  const auto differ = [&](const std::string& name, const std::string& a, const std::string& b) {
+    if (a != b) out.push_back(name + ": " + b + " against " + a);
+  };
+  const RenderOptions& a = first.options;
+  const RenderOptions& b = second.options;
+  differ("stage", stage_name(a.stage), stage_name(b.stage));
+  differ("depth", std::to_string(a.depth), std::to_string(b.depth));
+  differ("min weight", show(a.min_weight), show(b.min_weight));
+  differ("transparency", name_in(kTransparencyNames, a.transparency),
+         name_in(kTransparencyNames, b.transparency));
+  differ("shadows", show(a.shadows), show(b.shadows));
+  differ("anti-aliasing", show(a.antialias), show(b.antialias));
+  differ("texture filter", name_in(kTextureFilterNames, a.texture_filter),
+         name_in(kTextureFilterNames, b.texture_filter));
+  differ("accelerator", first.accel, second.accel);
+  differ("sphere order", sphere_order_name(a.sphere_tree_nearest_first),
+         sphere_order_name(b.sphere_tree_nearest_first));
   return out;
 }
 
@@ -212,6 +266,7 @@ Comparison match_comparison(const TreeFile& first, const PixelTree& shown, TreeF
                      "no such pixel (the first is " + std::to_string(second.pixels.front().x) +
                          "," + std::to_string(second.pixels.front().y) + ")");
   }
+  c.options = option_differences(first, second);
   c.tree = std::move(second);
   c.difference = compare_pixels(shown, c.pixel());
   return c;

@@ -82,6 +82,43 @@ TEST(InspectCompare, ARayOnlyOneTreeHasIsANoteNotAHighlight) {
   EXPECT_FALSE(d.same());
 }
 
+TEST(InspectCompare, OnlyTheTraversalDiffersWhenAnotherAcceleratorFoundTheSameRays) {
+  PixelTree a = three_rays(), b = three_rays();
+  a.samples[0].rays[1].triangles_tested = 2;
+  b.samples[0].rays[1].triangles_tested = 80112;
+  const TreeDifference d = compare_pixels(a, b);
+  EXPECT_TRUE(d.same()) << "the physics agree";
+  ASSERT_TRUE(d.traversal.has_value());
+  EXPECT_EQ(d.traversal->ray, (NodeRef{0, 1}));
+  EXPECT_EQ(d.traversal->field, "triangles tested");
+  const std::string text = describe_difference(d, "brute", "bvh");
+  EXPECT_NE(text.find("the trees agree, ray by ray"), std::string::npos) << text;
+  EXPECT_NE(text.find("found by other work: ray 1 (sample 0), triangles tested"), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("brute 80112"), std::string::npos) << text;
+  EXPECT_NE(text.find("bvh   2"), std::string::npos) << text;
+
+  // A physics difference wins: the traversal is not reported beside it.
+  b.samples[0].rays[2].result.color = Color(1.0);
+  const TreeDifference e = compare_pixels(a, b);
+  ASSERT_TRUE(e.first.has_value());
+  EXPECT_EQ(e.first->field, "colour");
+  EXPECT_FALSE(e.traversal.has_value());
+}
+
+TEST(InspectCompare, NamesTheOptionsTheTwoTreesWereTracedWith) {
+  TreeFile a, b;
+  a.accel = b.accel = "bvh";
+  EXPECT_TRUE(option_differences(a, b).empty());
+  b.options.transparency = TransparencyModel::simple;
+  b.options.depth = 3;
+  b.accel = "brute";
+  const std::vector<std::string> expected = {"depth: 3 against 5",
+                                             "transparency: simple against refraction",
+                                             "accelerator: brute against bvh"};
+  EXPECT_EQ(option_differences(a, b), expected);
+}
+
 TreeFile file_with(const PixelTree& p, const std::string& path) {
   TreeFile t;
   t.path = path;

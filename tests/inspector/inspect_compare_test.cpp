@@ -150,6 +150,28 @@ std::string write(const std::string& path, const std::string& text) {
   return path;
 }
 
+// Two accelerators find the same rays by different work: the comparison says which options
+// differ, that the physics agree, and where the traversal's counts part.
+TEST(InspectCompareCommand, TwoAcceleratorsAgreeRayByRayAndDifferInTheirWork) {
+  REQUIRE_INSPECTOR();
+  const Trees& t = trees();
+  const std::string brute = t.dir + "/brute.json";
+  run_command(shell_quote(bin_path("raystep")) + " trace " +
+              shell_quote(source_path("lessons/04-refraction/scene.json")) +
+              " --stage refraction --pixel 230,150 --min-weight 0 --accel brute -o " +
+              shell_quote(brute));
+  // --export-vtp alone opens no window: the comparison is printed without a display.
+  const auto r = run_command(inspect() + " " + shell_quote(t.engine) + " --label bvh --compare " +
+                             shell_quote(brute) + " --compare-label brute --export-vtp " +
+                             shell_quote(t.dir + "/vtp-accel"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("accelerator: brute against"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the trees agree, ray by ray"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("found by other work: ray 0 (sample 0), triangles tested"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(InspectCompareCommand, BadSecondFileExitsTwoNamingItAndThePlace) {
   REQUIRE_INSPECTOR();
   const Trees& t = trees();
