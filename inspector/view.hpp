@@ -2,7 +2,7 @@
 // The inspector's window: the scene, the camera, the lights and one pixel's rays in 3-D, the
 // rendered image beside them, a panel with the selected ray's recorded fields, and the keys of
 // docs/inspector.md. The same window renders off screen for --screenshot, and answers
-// programmatic clicks (--click-at) for tests. VTK stays inside view.cpp.
+// programmatic clicks (--click-at) for tests. VTK stays inside the view's files (view_impl.hpp).
 #include <memory>
 #include <optional>
 #include <string>

@@ -1,0 +1,184 @@
+#pragma once
+// The inside of InspectorWindow (view.hpp), private to the view's files. One struct holds the
+// window's state; its functions are defined by idea, one file each:
+//   view_build.cpp   the actors, made once: meshes, rays, camera, lights, legend, texts, image
+//   view_layers.cpp  what changes with the pixel, the selection and the filters; visibility
+//   view_camera.cpp  where the panels sit, the view presets and the fit
+//   view_pick.cpp    world to window pixels, picking, clicks, --print-screen
+//   view_panel.cpp   the panel's and the status line's text
+//   view_keys.cpp    the key table: every key, what it does, and the help made from it
+//   view_screenshot.cpp  writing what the window shows as a PNG
+//   view.cpp         the public InspectorWindow and the mouse
+#include <vtkActor.h>
+#include <vtkGlyph3D.h>
+#include <vtkImageActor.h>
+#include <vtkImageData.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "compare_layer.hpp"
+#include "scene_link.hpp"
+#include "view.hpp"
+
+class vtkAlgorithmOutput;
+class vtkProperty;
+
+namespace raystep::inspect {
+
+// Plain window pixels with y down, for what a person or a test reads off a screenshot.
+struct ScreenPoint {
+  double x = 0, y = 0, depth = 0;
+};
+
+// Small VTK helpers the view's files share (view_build.cpp).
+void set_color(vtkProperty* p, const Color& c);
+// An actor for poly data whose cells carry RGB colours (`cell_colors`), else one colour.
+vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data, bool cell_colors);
+// An actor for a filter's output whose points carry RGB colours (`point_colors`).
+vtkSmartPointer<vtkActor> actor_for_port(vtkAlgorithmOutput* port, bool point_colors);
+void set_input(vtkActor* a, vtkPolyData* data);
+
+struct InspectorWindow::Impl {
+  // The layers keys 1 to 9 show and hide, in the keys' order.
+  enum Layer {
+    kMeshes,
+    kRays,
+    kHits,
+    kNormals,
+    kSpheres,
+    kLights,
+    kCamera,
+    kLegend,
+    kImage,
+    kLayerCount
+  };
+  static constexpr const char* kLayerNames[kLayerCount] = {
+      "meshes", "rays", "hit points", "normals", "spheres", "lights", "camera", "legend", "image"};
+
+  TreeFile& tree;
+  Scene& scene;
+  PixelTracer& tracer;
+  Image image;
+  int pixel_index = 0;
+  ViewOptions opt;
+
+  Filter filter;
+  std::optional<NodeRef> selected;
+  std::array<bool, kLayerCount> shown{};
+  SphereMode spheres = SphereMode::tested;
+  int sphere_level = 1;
+  ViewPreset view = ViewPreset::fit;
+  bool help = false;
+  int screenshots = 0;
+  bool show_compare = true;  // key 0
+
+  std::unique_ptr<CompareOverlay> overlay;  // --compare
+
+  Drawing drawing, full_drawing;
+  Lengths lengths;
+  double scene_size = 1;
+
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> main;
+  vtkNew<vtkRenderer> panel;  // the rendered image, layer 1
+  vtkSmartPointer<vtkRenderWindowInteractor> interactor;
+
+  vtkSmartPointer<vtkActor> meshes, rays, selection, hits, selected_hit, normals, blockers,
+      open_ends;
+  vtkSmartPointer<vtkActor> spheres_hit, spheres_miss, spheres_untested;
+  vtkSmartPointer<vtkActor> camera_lines, eye, screen_image;
+  std::vector<vtkSmartPointer<vtkProp>> light_props;
+  std::vector<vtkSmartPointer<vtkProp>> camera_props;
+  vtkNew<vtkLegendBoxActor> legend;
+  vtkNew<vtkTextActor> text, status, help_text, caption;
+  vtkNew<vtkImageActor> image_actor;
+  vtkSmartPointer<vtkImageData> image_data;
+  vtkSmartPointer<vtkActor> marker;
+  vtkNew<vtkGlyph3D> normal_glyph, end_glyph;
+
+  Impl(TreeFile& t, Scene& s, PixelTracer& p, const Image& img, int index, const ViewOptions& o);
+
+  PixelTree& pixel() { return tree.pixels[pixel_index]; }
+  const PixelTree& pixel() const { return tree.pixels[pixel_index]; }
+
+  // ---- building (view_build.cpp) -----------------------------------------------------------
+  void build();
+  void build_meshes();
+  void build_rays();
+  void build_camera();
+  void build_lights();
+  void build_legend();
+  void build_texts();
+  vtkSmartPointer<vtkImageData> image_as_vtk();
+  void build_image();
+
+  // ---- what changes with the pixel, the selection and the filters (view_layers.cpp) --------
+  void rebuild();
+  // The comparison is of one pixel: after a click traced another, it is not drawn.
+  bool comparing_this_pixel() const;
+  // What the view is fitted to: the rays of both trees.
+  Drawing fitted_drawing() const;
+  void rebuild_spheres();
+  void update_marker();
+  void apply_visibility();
+
+  // ---- layout and views (view_camera.cpp) --------------------------------------------------
+  std::array<int, 4> image_rect() const;  // x0, y0, x1, y1 in display pixels (y up)
+  void layout();
+  void set_view(ViewPreset preset);
+  void fit_points(double fraction);
+  void on_resize() { layout(); }
+
+  // ---- projection and picking (view_pick.cpp) ----------------------------------------------
+  std::optional<ScreenPoint> project(const Vec3& p);
+  std::optional<std::pair<ScreenPoint, ScreenPoint>> project_segment(Vec3 a, Vec3 b);
+  std::vector<OnScreen> on_screen();
+  bool on_image(double x_down, double y_down) const;
+  std::string click(double x, double y);
+  std::string trace_pixel(int x, int y);
+  std::string describe_screen();
+  std::string describe_compare_screen();
+
+  // ---- the panel's text (view_panel.cpp) ---------------------------------------------------
+  int font_size(double scale = 1.0) const;
+  std::string filter_string() const;
+  void update_texts();
+  std::string panel_string() const;
+
+  // ---- keys (view_keys.cpp) ----------------------------------------------------------------
+  static std::string help_string();
+  void select(std::optional<NodeRef> r);
+  void step(const std::string& how);
+  int max_generation();
+  void key(const std::string& k);
+
+  // ---- screenshots (view_screenshot.cpp) ---------------------------------------------------
+  void write_png(const std::string& path);
+};
+
+// One row of the key table (view_keys.cpp): the X key names that do it, how the help writes
+// them, what it does, and the doing. The keys and the help are both made from the table, so
+// they cannot disagree.
+struct KeyBinding {
+  std::vector<std::string> keys;  // X key names: "p", "Up", "bracketleft"
+  std::string label;              // as the help shows them: "p / Up"
+  std::string does;               // what the help says it does
+  // Does it; `key` is the name pressed, for rows of more than one key ("+" and "-").
+  void (*act)(InspectorWindow::Impl& view, const std::string& key);
+};
+const std::vector<KeyBinding>& key_table();
+
+}  // namespace raystep::inspect
