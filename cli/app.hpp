@@ -8,11 +8,14 @@
 #include <map>
 #include <string>
 
+#include "commands.hpp"
+
 namespace raystep::cli {
 
 struct AppExtension {
   std::function<void(CLI::App& app, std::map<std::string, std::function<int()>>& runners)> extend;
   std::function<void()> before_run;
+  ImageRendering rendering;  // how `render` makes its image (raystep-mpi shares it out)
 };
 
 int run_app(int argc, char** argv, const std::string& name, const std::string& description,

@@ -24,6 +24,7 @@ struct RenderArgs {
   bool quiet = false;
   std::string program;             // raystep or raystep-student, for the replay command
   std::vector<std::string> words;  // the command line after the program, for the replay command
+  ImageRendering rendering;
 };
 
 // The command that replays one pixel, printed when a render meets an impossible value: the
@@ -88,21 +89,26 @@ int run_render(const RenderArgs& a) {
   }
   const ImageEncoding encoding = image_encoding(a);
   SceneDescription description = load_and_move(a.common);
-  check_outputs(a, description);
-  if (!a.save_scene.empty()) save_scene_description(a.save_scene, description);
+  const bool writes = a.rendering.writes_output;
+  if (writes) check_outputs(a, description);
+  if (writes && !a.save_scene.empty()) save_scene_description(a.save_scene, description);
   std::vector<std::string> warnings;
   const Scene scene = build_scene(description, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
 
-  ProgressBar bar(!a.quiet);
+  ProgressBar bar(!a.quiet && writes);
   RenderControl control;
   control.cancel = interrupt_flag();
   control.progress = [&](int done, int total, uint64_t rays) { bar.update(done, total, rays); };
   RenderStats stats;
-  const Image image = render_image(scene, *accel, options, textures, &stats, control);
+  const std::optional<Image> rendered =
+      a.rendering.render ? a.rendering.render(scene, *accel, options, textures, stats, control)
+                         : render_image(scene, *accel, options, textures, &stats, control);
   bar.finish();
+  if (!rendered) return 0;  // a helper rank: rank 0 writes the image
+  const Image& image = *rendered;
   if (stats.cancelled || interrupted()) {
     std::cerr << "interrupted: no image written\n";
     return kExitInterrupted;
@@ -136,10 +142,12 @@ int run_render(const RenderArgs& a) {
 }  // namespace
 
 std::function<int()> add_render_command(CLI::App& app, const std::string& program,
-                                        const std::vector<std::string>& words) {
+                                        const std::vector<std::string>& words,
+                                        const ImageRendering& rendering) {
   auto args = std::make_shared<RenderArgs>();
   args->program = program;
   args->words = words;
+  args->rendering = rendering;
   CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image file");
   add_common_options(*cmd, args->common);
   cmd->add_option("-o,--output", args->output,

@@ -20,6 +20,8 @@ packages=(
   glmark2-data povray gnuplot-nox
   # tests: JSON Schema validation of scene files and ray trees
   python3-jsonschema
+  # raystep-mpi (docs/distributed.md): Open MPI, its mpirun and headers
+  openmpi-bin libopenmpi-dev
 )
 
 missing=()
