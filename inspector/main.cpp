@@ -195,9 +195,10 @@ int run(const Args& a) {
   }
 
   if (!a.export_vtp.empty()) {
-    for (const auto& f : export_vtp(a.export_vtp, tree, tree.pixels[pixel_index], scene)) {
-      std::cout << "wrote " << f.path << ": " << f.cells << " cells\n";
-    }
+    const VtpExport e = export_vtp(a.export_vtp, tree, scene);  // every pixel, not only the shown
+    for (const auto& f : e.files) std::cout << "wrote " << f.path << ": " << f.cells << " cells\n";
+    std::cout << "wrote " << e.index << ": the " << e.files.size()
+              << " files above as blocks (open it in ParaView)\n";
   }
   const bool headless = !a.screenshot.empty() || !a.click_at.empty() || a.print_screen ||
                         !a.press.empty() || a.print_panel;
@@ -259,7 +260,9 @@ int main(int argc, char** argv) {
       ->check(cli::one_of(names_in(kViewPresetNames)))
       ->capture_default_str();
   app.add_option("--export-vtp", a.export_vtp,
-                 "Write rays, hits, spheres, meshes, camera, lights as .vtp files here");
+                 "Write every pixel's rays (with their weights, t and contributions), hits, "
+                 "spheres, meshes, camera, lights as .vtp files here, and ray-tree.vtm that lists "
+                 "them");
   app.add_option("--opacity", a.opacity, "Mesh opacity")
       ->check(finite_range(0.0, 1.0))
       ->capture_default_str();

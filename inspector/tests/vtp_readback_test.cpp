@@ -1,6 +1,6 @@
 // --export-vtp writes files that VTK (and so ParaView) reads back, holding what the tree says:
 // one line cell per ray (plus the rest of the way past a transparent blocker), one vertex per
-// hit point and per blocker, one sphere per sphere test, one triangle per scene triangle.
+// hit point and per blocker, one sphere per sphere tested, one triangle per scene triangle.
 #include <gtest/gtest.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -34,6 +34,7 @@ vtkSmartPointer<vtkPolyData> read_vtp(const std::string& path) {
 
 struct Expected {
   long long rays = 0, hits = 0, blockers = 0, sphere_tests = 0, triangles = 0, lights = 0;
+  long long spheres_tested = 0;              // distinct spheres among the tests
   std::set<std::pair<int, int>> node_kinds;  // (id, kind index)
 };
 
@@ -42,11 +43,13 @@ Expected expected_from(const std::string& tree_path) {
   const auto t = nlohmann::json::parse(in);
   Expected e;
   const auto& rays = t["pixels"][0]["samples"][0]["rays"];
+  std::set<int> distinct;
   const std::vector<std::string> kinds = {"primary", "reflected", "refracted", "shadow"};
   for (const auto& r : rays) {
     e.rays += 1;
     if (r.contains("surface")) e.hits += 1;
     e.sphere_tests += static_cast<long long>(r["traversal"]["spheres_tested"].size());
+    for (const auto& test : r["traversal"]["spheres_tested"]) distinct.insert(test[0].get<int>());
     e.node_kinds.insert(
         {r["id"].get<int>(),
          static_cast<int>(std::find(kinds.begin(), kinds.end(), r["kind"].get<std::string>()) -
@@ -61,6 +64,7 @@ Expected expected_from(const std::string& tree_path) {
         e.rays += 1;
     }
   }
+  e.spheres_tested = static_cast<long long>(distinct.size());
   e.triangles = t["triangle_count"].get<long long>();
   e.lights = static_cast<long long>(t["lights"].size());
   return e;
@@ -86,7 +90,7 @@ TEST(InspectVtp, FilesReadBackWithTheTreesCounts) {
   const auto rays = read_vtp(dir + "/vtp/rays.vtp");
   EXPECT_EQ(rays->GetNumberOfCells(), e.rays);
   EXPECT_EQ(rays->GetNumberOfLines(), e.rays);
-  vtkDataArray* node = rays->GetCellData()->GetArray("node");
+  vtkDataArray* node = rays->GetCellData()->GetArray("ray_id");
   vtkDataArray* kind = rays->GetCellData()->GetArray("kind");
   ASSERT_NE(node, nullptr);
   ASSERT_NE(kind, nullptr);
@@ -110,9 +114,15 @@ TEST(InspectVtp, FilesReadBackWithTheTreesCounts) {
   ASSERT_NE(centers->GetPointData()->GetArray("hit"), nullptr);
   const auto spheres = read_vtp(dir + "/vtp/spheres.vtp");
   ASSERT_GT(spheres->GetNumberOfCells(), 0);
-  EXPECT_EQ(spheres->GetNumberOfCells() % e.sphere_tests, 0)
-      << "the same tessellation for every sphere test";
-  EXPECT_EQ(spheres->GetNumberOfPoints() % e.sphere_tests, 0);
+  EXPECT_EQ(spheres->GetNumberOfCells() % e.spheres_tested, 0)
+      << "the same tessellation for every sphere tested, once each";
+  EXPECT_EQ(spheres->GetNumberOfPoints() % e.spheres_tested, 0);
+  vtkDataArray* sphere_ids = spheres->GetPointData()->GetArray("sphere");
+  ASSERT_NE(sphere_ids, nullptr);
+  std::set<int> drawn;
+  for (vtkIdType p = 0; p < spheres->GetNumberOfPoints(); ++p)
+    drawn.insert(static_cast<int>(sphere_ids->GetTuple1(p)));
+  EXPECT_EQ(static_cast<long long>(drawn.size()), e.spheres_tested);
 
   const auto meshes = read_vtp(dir + "/vtp/meshes.vtp");
   EXPECT_EQ(meshes->GetNumberOfCells(), e.triangles);
