@@ -218,6 +218,10 @@ PendingFile write_vtp(const std::filesystem::path& path, vtkPolyData* data) {
   writer->WriteToOutputStringOn();
   writer->SetInputData(data);
   writer->SetDataModeToBinary();
+  // zlib, which every VTK reader knows, at its fastest level: a 64x64 region's 3.4 million
+  // sphere tests take 5 s instead of 18 s at the default level, for a 44 MB export, not 36 MB.
+  writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);
   if (writer->Write() != 1) {
     throw InputError(path.string(), "", "poly data that VTK can write",
                      "an error while writing it");
