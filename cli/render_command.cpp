@@ -6,6 +6,7 @@
 #include "common_options.hpp"
 #include "core/error.hpp"
 #include "core/image.hpp"
+#include "frame_sequence.hpp"
 #include "progress.hpp"
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
@@ -22,6 +23,7 @@ struct RenderArgs {
   std::string output_transform = "srgb";
   int bit_depth = 0;  // 0: the format's usual depth
   bool quiet = false;
+  int frames = 0;                  // --frames: 0 renders one image to -o (frame_sequence.hpp)
   std::string program;             // raystep or raystep-student, for the replay command
   std::vector<std::string> words;  // the command line after the program, for the replay command
   ImageRendering rendering;
@@ -42,11 +44,13 @@ std::string replay_command(const std::string& program, const std::vector<std::st
       continue;
     }
     if (a == "-q" || a == "--quiet") continue;
-    if (a == "-o" || a == "--output" || a == "--save-scene") {
+    if (a == "-o" || a == "--output" || a == "--save-scene" || a == "--frames") {
       ++i;  // and its value
       continue;
     }
-    if (a.rfind("--output=", 0) == 0 || a.rfind("--save-scene=", 0) == 0) continue;
+    if (a.rfind("--output=", 0) == 0 || a.rfind("--save-scene=", 0) == 0 ||
+        a.rfind("--frames=", 0) == 0)
+      continue;
     const bool plain =
         a.find_first_not_of(
             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_=.,/+:") ==
@@ -57,12 +61,22 @@ std::string replay_command(const std::string& program, const std::vector<std::st
 }
 
 // Before any work: -o and --save-scene may be written, and neither is an input or the other.
-void check_outputs(const RenderArgs& a, const SceneDescription& description) {
+// The images the run writes: -o, or with --frames one file per frame.
+std::vector<std::string> image_paths(const RenderArgs& a) {
+  if (a.frames == 0) return {a.output};
+  std::vector<std::string> paths;
+  for (int k = 1; k <= a.frames; ++k) paths.push_back(frame_path(a.output, k));
+  return paths;
+}
+
+void check_outputs(const RenderArgs& a, const SceneDescription& description,
+                   const std::vector<std::string>& images) {
   std::vector<RunFile> others = input_files(description);
   if (!a.save_scene.empty()) others.push_back({a.save_scene, "the scene file of --save-scene"});
-  check_output_target("-o", a.output, others);
+  for (const auto& image : images) check_output_target("-o", image, others);
   if (a.save_scene.empty()) return;
-  others.back() = {a.output, "the image of -o"};
+  others.pop_back();
+  for (const auto& image : images) others.push_back({image, "an image of -o"});
   check_output_target("--save-scene", a.save_scene, others);
 }
 
@@ -80,25 +94,17 @@ ImageEncoding image_encoding(const RenderArgs& a) {
   return encoding;
 }
 
-int run_render(const RenderArgs& a) {
-  const RenderOptions options = to_render_options(a.common);
-  if (!can_write_image(a.output)) {
-    throw InputError("command line", "-o",
-                     "an image file name whose extension OpenImageIO can write",
-                     "\"" + a.output + "\"");
-  }
-  const ImageEncoding encoding = image_encoding(a);
-  SceneDescription description = load_and_move(a.common);
-  const bool writes = a.rendering.writes_output;
-  if (writes) check_outputs(a, description);
-  if (writes && !a.save_scene.empty()) save_scene_description(a.save_scene, description);
+// One image of the run: the scene built from `description`, rendered (here, or shared out by
+// raystep-mpi) and written to `path`. Returns the exit code.
+int render_one(const RenderArgs& a, const SceneDescription& description, const std::string& path,
+               const RenderOptions& options, const ImageEncoding& encoding) {
   std::vector<std::string> warnings;
   const Scene scene = build_scene(description, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
 
-  ProgressBar bar(!a.quiet && writes);
+  ProgressBar bar(!a.quiet && a.rendering.writes_output);
   RenderControl control;
   control.cancel = interrupt_flag();
   control.progress = [&](int done, int total, uint64_t rays) { bar.update(done, total, rays); };
@@ -114,7 +120,7 @@ int run_render(const RenderArgs& a) {
     return kExitInterrupted;
   }
   try {
-    write_image(a.output, image, encoding);
+    write_image(path, image, encoding);
   } catch (const InputError&) {
     // Ctrl-C while writing removes the temporary file under the writer's feet.
     if (interrupted()) {
@@ -135,8 +141,31 @@ int run_render(const RenderArgs& a) {
               << replay_command(a.program, a.words, x, y) << "\n";
     return 1;
   }
-  std::cout << a.output << "\n";
+  std::cout << path << "\n";
   return 0;
+}
+
+int run_render(const RenderArgs& a) {
+  const RenderOptions options = to_render_options(a.common);
+  if (!can_write_image(a.output)) {
+    throw InputError("command line", "-o",
+                     "an image file name whose extension OpenImageIO can write",
+                     "\"" + a.output + "\"");
+  }
+  const ImageEncoding encoding = image_encoding(a);
+  SceneDescription description = load_and_move(a.common);
+  const std::vector<std::string> images = image_paths(a);
+  const bool writes = a.rendering.writes_output;
+  if (writes) check_outputs(a, description, images);
+  if (writes && !a.save_scene.empty()) save_scene_description(a.save_scene, description);
+  int code = 0;
+  for (size_t k = 0; k < images.size(); ++k) {
+    if (k > 0) apply_moves(a.common.moves, description);  // frame k + 1: once more
+    const int frame_code = render_one(a, description, images[k], options, encoding);
+    if (frame_code == kExitInterrupted) return frame_code;
+    code = std::max(code, frame_code);  // a frame with NaN pixels: the others still render
+  }
+  return code;
 }
 
 }  // namespace
@@ -165,6 +194,10 @@ std::function<int()> add_render_command(CLI::App& app, const std::string& progra
       ->check(CLI::IsMember({8, 16, 32}));
   cmd->add_option("--save-scene", args->save_scene, "Also save the scene, moves applied, as JSON");
   cmd->add_flag("-q,--quiet", args->quiet, "No progress bar or summary");
+  cmd->add_option("--frames", args->frames,
+                  "Render a sequence of this many frames, the moves applied once more in each "
+                  "(frame k has them k times), to -o numbered: OUT_0001.png, ...")
+      ->check(CLI::Range(1, kMaxFrames));
   return [args] { return run_render(*args); };
 }
 

@@ -1,7 +1,7 @@
 # raystep-mpi: render and trace spread over an MPI job (docs/distributed.md). The pure parts
 # (tiles and the messages that carry them) are a library of their own, which the suite tests
 # without MPI; the program is built only when CMake finds MPI.
-add_library(raystep_distributed STATIC tiles.cpp)
+add_library(raystep_distributed STATIC tiles.cpp ray_tree_message.cpp)
 target_link_libraries(raystep_distributed PUBLIC raystep::engine)
 target_include_directories(raystep_distributed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -9,7 +9,7 @@ if(RAYSTEP_BUILD_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 if(RAYSTEP_BUILD_MPI AND MPI_CXX_FOUND)
-  add_executable(raystep-mpi main.cpp mpi_world.cpp tile_sharing.cpp start_agreement.cpp
+  add_executable(raystep-mpi main.cpp mpi_world.cpp work_sharing.cpp tile_sharing.cpp start_agreement.cpp
                              helper_output.cpp)
   target_link_libraries(raystep-mpi PRIVATE raystep_distributed raystep_cli MPI::MPI_CXX)
 elseif(RAYSTEP_BUILD_MPI)
