@@ -1,9 +1,8 @@
 #pragma once
-// The command-line program around the engine, shared by `raystep` and
-// `raystep-student`: the subcommands, Ctrl-C, and how errors become exit codes.
-// A program adds its own options and subcommands through `extend` before
-// parsing, and `before_run` runs after parsing, before the chosen subcommand
-// (raystep-student loads the student's plug-ins there).
+// The command-line program around the engine, shared by `raystep` and `raystep-student`: the
+// subcommands, Ctrl-C, and how errors become exit codes. A program adds its own options and
+// subcommands through `extend` before parsing, and `before_run` runs after parsing, before the
+// chosen subcommand (raystep-student loads the student's plug-ins there).
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <map>
@@ -14,15 +13,12 @@
 namespace raystep::cli {
 
 struct AppExtension {
-  std::function<void(CLI::App &app,
-                     std::map<std::string, std::function<int()>> &runners)>
-      extend;
+  std::function<void(CLI::App& app, std::map<std::string, std::function<int()>>& runners)> extend;
   std::function<void()> before_run;
-  ImageRendering
-      rendering; // how `render` makes its image (raystep-mpi shares it out)
+  ImageRendering rendering;  // how `render` makes its image (raystep-mpi shares it out)
 };
 
-int run_app(int argc, char **argv, const std::string &name,
-            const std::string &description, const AppExtension &extension = {});
+int run_app(int argc, char** argv, const std::string& name, const std::string& description,
+            const AppExtension& extension = {});
 
-} // namespace raystep::cli
+}  // namespace raystep::cli

@@ -1,7 +1,6 @@
-// raystep-mpi run as a program under mpirun (issue 16, docs/distributed.md):
-// three ranks make the same bits as one raystep process, a rank that dies fails
-// the run cleanly, and bad input is reported once. Skipped, saying why, when
-// mpirun or raystep-mpi is absent.
+// raystep-mpi run as a program under mpirun (issue 16, docs/distributed.md): three ranks make
+// the same bits as one raystep process, a rank that dies fails the run cleanly, and bad input
+// is reported once. Skipped, saying why, when mpirun or raystep-mpi is absent.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,88 +18,71 @@ namespace {
 namespace fs = std::filesystem;
 using test::shell_quote;
 
-std::string read_all(const std::string &path) {
+std::string read_all(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
 }
 
-bool mpirun_present() {
-  return test::run_command("command -v mpirun").exit_code == 0;
-}
+bool mpirun_present() { return test::run_command("command -v mpirun").exit_code == 0; }
 
-// mpirun with three ranks on this two-core machine. A timeout guards every run:
-// a hang fails the test (exit 124) instead of the suite.
+// mpirun with three ranks on this two-core machine. A timeout guards every run: a hang fails
+// the test (exit 124) instead of the suite.
 std::string mpirun3() {
   std::string cmd = "timeout 120 mpirun --oversubscribe -n 3";
-  if (::geteuid() == 0)
-    cmd += " --allow-run-as-root";
+  if (::geteuid() == 0) cmd += " --allow-run-as-root";
   return cmd + " " + shell_quote(test::bin_path("raystep-mpi"));
 }
 std::string raystep() { return shell_quote(test::bin_path("raystep")); }
 
-#define SKIP_WITHOUT_MPI()                                                     \
-  do {                                                                         \
-    if (!fs::exists(test::bin_path("raystep-mpi")))                            \
-      GTEST_SKIP() << "raystep-mpi is not built (CMake found no MPI, or "      \
-                      "RAYSTEP_BUILD_MPI "                                     \
-                      "is OFF): apt-get install openmpi-bin libopenmpi-dev";   \
-    if (!mpirun_present())                                                     \
-      GTEST_SKIP() << "no mpirun on PATH: apt-get install openmpi-bin";        \
+#define SKIP_WITHOUT_MPI()                                                                   \
+  do {                                                                                       \
+    if (!fs::exists(test::bin_path("raystep-mpi")))                                          \
+      GTEST_SKIP() << "raystep-mpi is not built (CMake found no MPI, or RAYSTEP_BUILD_MPI "  \
+                      "is OFF): apt-get install openmpi-bin libopenmpi-dev";                 \
+    if (!mpirun_present()) GTEST_SKIP() << "no mpirun on PATH: apt-get install openmpi-bin"; \
   } while (0)
 
 // How many times `needle` occurs in `text`.
-int occurrences(const std::string &text, const std::string &needle) {
+int occurrences(const std::string& text, const std::string& needle) {
   int n = 0;
-  for (size_t at = text.find(needle); at != std::string::npos;
-       at = text.find(needle, at + 1))
-    ++n;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
   return n;
 }
 
 TEST(MpiRender, ShowcaseFloatsAreThoseOfOneProcess) {
   SKIP_WITHOUT_MPI();
   const std::string dir = test::output_dir("mpi-render-showcase");
-  const std::string args =
-      " render " + shell_quote(test::source_path("scenes/showcase.json")) +
-      " --width 160 --height 120 --aa -q -o ";
-  const auto one =
-      test::run_command(raystep() + args + shell_quote(dir + "/one.exr"));
+  const std::string args = " render " + shell_quote(test::source_path("scenes/showcase.json")) +
+                           " --width 160 --height 120 --aa -q -o ";
+  const auto one = test::run_command(raystep() + args + shell_quote(dir + "/one.exr"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  const auto three =
-      test::run_command(mpirun3() + args + shell_quote(dir + "/three.exr"));
+  const auto three = test::run_command(mpirun3() + args + shell_quote(dir + "/three.exr"));
   ASSERT_EQ(three.exit_code, 0) << three.output;
-  const Image a = read_image(dir + "/one.exr"),
-              b = read_image(dir + "/three.exr");
+  const Image a = read_image(dir + "/one.exr"), b = read_image(dir + "/three.exr");
   ASSERT_EQ(a.width(), 160);
   ASSERT_EQ(b.height(), 120);
   // Every float, bit for bit (== on floats: no NaN can be in a finished image).
   EXPECT_TRUE(a.data() == b.data());
   // And not trivially: the picture has light in it.
   float sum = 0;
-  for (float v : b.data())
-    sum += v;
+  for (float v : b.data()) sum += v;
   EXPECT_GT(sum, 100.0f);
 }
 
 TEST(MpiRender, LessonSceneBytesAreThoseOfOneProcess) {
   SKIP_WITHOUT_MPI();
   const std::string dir = test::output_dir("mpi-render-lesson");
-  // The sphere tree of lesson 7, at a size whose tiles do not fit the image
-  // evenly.
-  const std::string args =
-      " render " +
-      shell_quote(test::source_path("lessons/07-hierarchies/scene.json")) +
-      " --stage hierarchies --width 150 --height 100 -q -o ";
-  const auto one =
-      test::run_command(raystep() + args + shell_quote(dir + "/one.png"));
+  // The sphere tree of lesson 7, at a size whose tiles do not fit the image evenly.
+  const std::string args = " render " +
+                           shell_quote(test::source_path("lessons/07-hierarchies/scene.json")) +
+                           " --stage hierarchies --width 150 --height 100 -q -o ";
+  const auto one = test::run_command(raystep() + args + shell_quote(dir + "/one.png"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  const auto three =
-      test::run_command(mpirun3() + args + shell_quote(dir + "/three.png"));
+  const auto three = test::run_command(mpirun3() + args + shell_quote(dir + "/three.png"));
   ASSERT_EQ(three.exit_code, 0) << three.output;
-  const std::string a = read_all(dir + "/one.png"),
-                    b = read_all(dir + "/three.png");
+  const std::string a = read_all(dir + "/one.png"), b = read_all(dir + "/three.png");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "the PNGs differ";
 }
@@ -108,19 +90,15 @@ TEST(MpiRender, LessonSceneBytesAreThoseOfOneProcess) {
 TEST(MpiRender, FramesAreThoseOfOneProcess) {
   SKIP_WITHOUT_MPI();
   const std::string dir = test::output_dir("mpi-render-frames");
-  const std::string args =
-      " render " +
-      shell_quote(test::source_path("lessons/06-shadows/scene.json")) +
-      " --width 80 --height 60 --turn-right 4 --frames 2 -q -o ";
-  const auto one =
-      test::run_command(raystep() + args + shell_quote(dir + "/one.png"));
+  const std::string args = " render " +
+                           shell_quote(test::source_path("lessons/06-shadows/scene.json")) +
+                           " --width 80 --height 60 --turn-right 4 --frames 2 -q -o ";
+  const auto one = test::run_command(raystep() + args + shell_quote(dir + "/one.png"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  const auto three =
-      test::run_command(mpirun3() + args + shell_quote(dir + "/three.png"));
+  const auto three = test::run_command(mpirun3() + args + shell_quote(dir + "/three.png"));
   ASSERT_EQ(three.exit_code, 0) << three.output;
-  for (const char *k : {"_0001.png", "_0002.png"}) {
-    const std::string a = read_all(dir + "/one" + k),
-                      b = read_all(dir + "/three" + k);
+  for (const char* k : {"_0001.png", "_0002.png"}) {
+    const std::string a = read_all(dir + "/one" + k), b = read_all(dir + "/three" + k);
     ASSERT_GT(a.size(), 500u) << k;
     EXPECT_TRUE(a == b) << k;
   }
@@ -129,15 +107,13 @@ TEST(MpiRender, FramesAreThoseOfOneProcess) {
 TEST(MpiFailure, ARankThatDiesFailsTheRunWithNoImage) {
   SKIP_WITHOUT_MPI();
   const std::string dir = test::output_dir("mpi-dying-rank");
-  // Rank 1 aborts after its first tile, before sending it: rank 0 can never
-  // finish the image.
-  const auto r = test::run_command(
-      "RAYSTEP_MPI_TEST_ABORT_RANK=1 " + mpirun3() + " render " +
-      shell_quote(test::source_path("scenes/showcase.json")) +
-      " --width 160 --height 120 -q -o " + shell_quote(dir + "/out.png"));
+  // Rank 1 aborts after its first tile, before sending it: rank 0 can never finish the image.
+  const auto r =
+      test::run_command("RAYSTEP_MPI_TEST_ABORT_RANK=1 " + mpirun3() + " render " +
+                        shell_quote(test::source_path("scenes/showcase.json")) +
+                        " --width 160 --height 120 -q -o " + shell_quote(dir + "/out.png"));
   EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.exit_code, 124) << "the run hung until timeout killed it:\n"
-                              << r.output;
+  EXPECT_NE(r.exit_code, 124) << "the run hung until timeout killed it:\n" << r.output;
   // No image, and no temporary file either: the folder is as empty as before.
   EXPECT_TRUE(fs::is_empty(dir)) << r.output;
 }
@@ -146,12 +122,10 @@ TEST(MpiFailure, BadSceneIsReportedOnceByRankZero) {
   SKIP_WITHOUT_MPI();
   const std::string dir = test::output_dir("mpi-bad-scene");
   std::ofstream(dir + "/bad.json") << R"({ "format": "raystep-scene" })";
-  const auto r = test::run_command(mpirun3() + " render " +
-                                   shell_quote(dir + "/bad.json") + " -o " +
-                                   shell_quote(dir + "/out.png"));
+  const auto r = test::run_command(mpirun3() + " render " + shell_quote(dir + "/bad.json") +
+                                   " -o " + shell_quote(dir + "/out.png"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_EQ(occurrences(r.output, "expected a member \"version\""), 1)
-      << r.output;
+  EXPECT_EQ(occurrences(r.output, "expected a member \"version\""), 1) << r.output;
   EXPECT_EQ(occurrences(r.output, "error: "), 1) << r.output;
   EXPECT_FALSE(fs::exists(dir + "/out.png"));
 }
@@ -159,14 +133,13 @@ TEST(MpiFailure, BadSceneIsReportedOnceByRankZero) {
 TEST(MpiFailure, BadOptionIsReportedOnce) {
   SKIP_WITHOUT_MPI();
   const std::string dir = test::output_dir("mpi-bad-option");
-  const auto r =
-      test::run_command(mpirun3() + " render " +
-                        shell_quote(test::source_path("scenes/showcase.json")) +
-                        " --dpth 3 -o " + shell_quote(dir + "/out.png"));
+  const auto r = test::run_command(mpirun3() + " render " +
+                                   shell_quote(test::source_path("scenes/showcase.json")) +
+                                   " --dpth 3 -o " + shell_quote(dir + "/out.png"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(occurrences(r.output, "did you mean --depth?"), 1) << r.output;
   EXPECT_TRUE(fs::is_empty(dir)) << r.output;
 }
 
-} // namespace
-} // namespace raystep
+}  // namespace
+}  // namespace raystep
