@@ -2,14 +2,15 @@
 
 #include <cmath>
 #include <filesystem>
-#include <stdexcept>
 
+#include "accel/factory.hpp"
 #include "core/error.hpp"
 #include "render/renderer.hpp"
 #include "render/tracer.hpp"
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
 #include "shading/texture.hpp"
+#include "trace/pixel_trace.hpp"
 #include "trace/scene_reference.hpp"
 
 namespace raystep::inspect {
@@ -138,56 +139,32 @@ Scene load_scene_for(const TreeFile& tree, const std::string& scene_path,
   return scene;
 }
 
-Sample to_sample(const RayTree& tree, const Scene& scene) {
-  Sample s;
-  s.point = tree.point;
-  s.color = tree.rays.empty() ? Color(0.0) : tree.root().result.color;
-  s.rays = tree.rays;
-  for (const RayNode& n : tree.rays) {
-    s.frames.push_back(n.start.frame.elements());
-    std::array<Vec3, 3> corners{Vec3(0.0), Vec3(0.0), Vec3(0.0)};
-    if (n.surface) {
-      for (int k = 0; k < 3; ++k) corners[k] = scene.vertex(n.surface->triangle, k);
-    }
-    s.vertices.push_back(corners);
-  }
-  return s;
-}
-
 PixelTracer::PixelTracer(Scene& scene, const TreeFile& tree)
     : scene_(scene), options_(tree.options) {}
 PixelTracer::~PixelTracer() = default;
 
 void PixelTracer::ensure_ready() {
   if (accel_) return;
-  try {
-    accel_ = make_accelerator(scene_, options_);
-  } catch (const std::runtime_error& e) {
+  if (options_.accel == AccelKind::embree && !have_embree()) {
     // A tree traced with Embree, inspected in a build without it: the BVH finds the same hits.
-    notes_.push_back(std::string(e.what()) + "; using the BVH instead");
-    RenderOptions bvh = options_;
-    bvh.accel = AccelKind::bvh;
-    accel_ = make_accelerator(scene_, bvh);
+    notes_.push_back(
+        "the tree was traced with Embree, which this build of raystep-inspect "
+        "lacks; using the BVH instead (it finds the same hits)");
+    options_.accel = AccelKind::bvh;
   }
+  accel_ = make_accelerator(scene_, options_);
   textures_ = std::make_unique<TextureSampler>(scene_, options_.texture_filter);
 }
 
 PixelTree PixelTracer::trace(int x, int y) {
   ensure_ready();
   const Tracer tracer(scene_, *accel_, options_, *textures_);
-  const auto points = Tracer::sample_points(x, y, options_.antialias);
   RayTreeRecorder recorder;
   RayCounts counts;
-  std::array<Color, 4> colors;
-  PixelTree p;
-  p.x = x;
-  p.y = y;
+  // The function `raystep trace` calls, so a click shows what the command would write.
+  PixelTree p =
+      to_pixel_tree(trace_pixel(tracer, x, y, options_.antialias, recorder, counts), scene_);
   p.traced_here = true;
-  for (int i = 0; i < points.count; ++i) {
-    colors[i] = tracer.sample(points.points[i].x, points.points[i].y, counts, &recorder);
-    p.samples.push_back(to_sample(recorder.take(), scene_));
-  }
-  p.value = Tracer::combine(colors.data(), points.count);
   return p;
 }
 

@@ -8,7 +8,7 @@
 
 #include "core/image.hpp"
 #include "scene/scene.hpp"
-#include "tree_model.hpp"
+#include "trace/tree_file.hpp"
 
 namespace raystep {
 class Accelerator;
@@ -38,7 +38,8 @@ class PixelTracer {
   PixelTracer(const PixelTracer&) = delete;
   PixelTracer& operator=(const PixelTracer&) = delete;
 
-  // The pixel's tree, one sample per primary ray (four with --aa), as `raystep trace` records it.
+  // The pixel's tree, one sample per primary ray (four with --aa), as `raystep trace` records it
+  // (the same function traces it: trace_pixel, trace/pixel_trace.hpp).
   PixelTree trace(int x, int y);
   // The whole image at most `max_width` pixels wide (same aspect, same options): the picture a
   // student clicks in. Returned as linear RGB like a render.
@@ -55,9 +56,6 @@ class PixelTracer {
   std::unique_ptr<TextureSampler> textures_;
   std::vector<std::string> notes_;
 };
-
-// The engine's record of one primary ray's recursion, in the inspector's form.
-Sample to_sample(const RayTree& tree, const Scene& scene);
 
 // The image file given with --image, checked to have the tree's aspect ratio.
 Image read_render(const std::string& path, const TreeFile& tree);

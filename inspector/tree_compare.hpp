@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tree_model.hpp"
+#include "trace/tree_file.hpp"
 
 namespace raystep::inspect {
 

@@ -54,7 +54,7 @@ printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nvt nan inf\nvt 1e999 0\nvt 0 0\nf 1/1 2/2
 
 # Ray-tree reader: small trees written by raystep trace, and one nested 60,000 levels deep.
 mkdir -p "$work/ray-tree-reader"
-cp fuzz/seeds/ray-tree/*.json "$work/ray-tree-reader/"
+cp fuzz/seeds/ray-tree/*.json fuzz/seeds/ray-tree/*.cbor "$work/ray-tree-reader/"
 { printf '{"format": "raystep-ray-tree", "version": 1, "scene": '; deep_array 60000; printf '}'; } \
   > "$work/ray-tree-reader/deep-nesting.json"
 

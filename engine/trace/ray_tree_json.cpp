@@ -186,42 +186,116 @@ json header_json(const Scene& scene, const Accelerator& accel, const TraceHeader
   }
   j["materials"] = materials;
   j["triangle_count"] = scene.triangles.size();
-  json spheres = json::array();
-  if (const auto* tree = dynamic_cast<const SphereTree*>(&accel)) {
-    const auto& nodes = tree->nodes();
-    for (size_t i = 0; i < nodes.size(); ++i) {
-      const auto& n = nodes[i];
-      json own = json::array();
-      for (uint32_t k = n.first; k < n.first + n.count; ++k)
-        own.push_back(tree->triangle_order()[k]);
-      spheres.push_back({{"id", i},
-                         {"center", vec(n.center)},
-                         {"radius", n.radius},
-                         {"level", n.level},
-                         {"first_child", n.first_child},
-                         {"child_count", n.child_count},
-                         {"triangles", own}});
-    }
-  }
-  j["spheres"] = spheres;
+  // What the file keeps of the sphere tree, and how many nodes the tree has; the spheres
+  // themselves come after the pixels, once it is known which the rays tested.
+  const auto* tree = dynamic_cast<const SphereTree*>(&accel);
+  j["sphere_tree"] = {{"spheres", name_in(kSphereTreeContentNames, h.spheres)},
+                      {"count", tree ? tree->nodes().size() : 0}};
   return j;
+}
+
+// The spheres of `tree` whose `keep` is set, ids rising.
+json spheres_json(const SphereTree& tree, const std::vector<bool>& keep) {
+  json spheres = json::array();
+  const auto& nodes = tree.nodes();
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    if (!keep[i]) continue;
+    const auto& n = nodes[i];
+    json own = json::array();
+    for (uint32_t k = n.first; k < n.first + n.count; ++k) own.push_back(tree.triangle_order()[k]);
+    spheres.push_back({{"id", i},
+                       {"center", vec(n.center)},
+                       {"radius", n.radius},
+                       {"level", n.level},
+                       {"first_child", n.first_child},
+                       {"child_count", n.child_count},
+                       {"triangles", own}});
+  }
+  return spheres;
+}
+
+// A tested sphere's ancestors up to the root, so that the file shows the path the traversal
+// took to it.
+void add_ancestors(const SphereTree& tree, std::vector<bool>& keep) {
+  const auto& nodes = tree.nodes();
+  std::vector<uint32_t> parent(nodes.size(), 0);
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    for (uint32_t c = 0; c < nodes[i].child_count; ++c)
+      parent[nodes[i].first_child + c] = static_cast<uint32_t>(i);
+  }
+  // Children come after their parents in nodes(), so one pass from the end reaches every
+  // ancestor of a kept node.
+  for (size_t i = nodes.size(); i-- > 1;) {
+    if (keep[i]) keep[parent[i]] = true;
+  }
+}
+
+// CBOR has no infinity problem, but the schema says non-finite numbers are null, as JSON text
+// writes them: the same document in both encodings.
+void nulls_for_non_finite(json& j) {
+  if (j.is_number_float()) {
+    if (!std::isfinite(j.get<double>())) j = nullptr;
+  } else if (j.is_structured()) {
+    for (auto& e : j) nulls_for_non_finite(e);
+  }
+}
+
+// The first byte and length of a CBOR item of major type `major` (RFC 8949, 3.1): arrays (4)
+// and maps (5) written piece by piece rather than as one value.
+void cbor_head(std::ostream& out, uint8_t major, uint64_t n) {
+  const uint8_t type = static_cast<uint8_t>(major << 5);
+  auto put = [&](uint8_t b) { out.put(static_cast<char>(b)); };
+  if (n < 24) {
+    put(type | static_cast<uint8_t>(n));
+    return;
+  }
+  int bytes = n <= 0xFF ? 1 : n <= 0xFFFF ? 2 : n <= 0xFFFFFFFFu ? 4 : 8;
+  put(type | (bytes == 1 ? 24 : bytes == 2 ? 25 : bytes == 4 ? 26 : 27));
+  for (int i = bytes - 1; i >= 0; --i) put(static_cast<uint8_t>(n >> (8 * i)));
+}
+constexpr uint8_t kCborArray = 4, kCborMap = 5;
+constexpr char kCborIndefiniteMap = '\xBF', kCborIndefiniteArray = '\x9F', kCborBreak = '\xFF';
+
+void write_cbor(std::ostream& out, const json& j) {
+  const std::vector<uint8_t> bytes = json::to_cbor(j);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 }  // namespace
 
 RayTreeWriter::RayTreeWriter(const std::string& path, const Scene& scene, const Accelerator& accel,
                              const TraceHeader& header)
-    : path_(path), temp_(std::make_unique<TempFile>(path)), scene_(scene) {
+    : path_(path),
+      encoding_(encoding_for_path(path)),
+      accel_(accel),
+      sphere_content_(header.spheres),
+      temp_(std::make_unique<TempFile>(path)),
+      scene_(scene) {
   out_.open(temp_->path(), std::ios::binary);
   if (!out_) throw InputError(path, "", "a file that can be written", "cannot create it");
-  // The header is dumped whole, without its closing brace, and the pixels follow one by one.
+  if (const auto* tree = dynamic_cast<const SphereTree*>(&accel))
+    tested_.assign(tree->nodes().size(), false);
   // A path may hold bytes that are not UTF-8, which JSON cannot; they become U+FFFD (the
   // header only records the paths; the inspector takes --scene when it cannot find the scene).
-  std::string head =
-      header_json(scene, accel, header).dump(1, ' ', false, json::error_handler_t::replace);
-  head.pop_back();  // "}"
-  while (!head.empty() && (head.back() == '\n' || head.back() == ' ')) head.pop_back();
-  out_ << head << ",\n \"pixels\": [";
+  const json head = header_json(scene, accel, header);
+  if (encoding_ == TreeEncoding::cbor) {
+    // A map of unknown length: the header's members, then "pixels", an array of unknown
+    // length that grows pixel by pixel, then "spheres" (finish()).
+    out_.put(kCborIndefiniteMap);
+    for (const auto& [key, value] : head.items()) {
+      write_cbor(out_, key);
+      write_cbor(out_, value);
+    }
+    write_cbor(out_, "pixels");
+    out_.put(kCborIndefiniteArray);
+    return;
+  }
+  // The header is dumped whole, without its closing brace, and the pixels follow one by one.
+  std::string text = head.dump(1, ' ', false, json::error_handler_t::replace);
+  text.pop_back();  // "}"
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  out_ << text << ",\n \"pixels\": [";
 }
 
 RayTreeWriter::~RayTreeWriter() = default;
@@ -236,6 +310,38 @@ void RayTreeWriter::write_pixel(int x, int y, const Color& value,
   // The value exactly as the image stores it (float), so it can be compared bit for bit.
   const json stored = {static_cast<float>(value.r), static_cast<float>(value.g),
                        static_cast<float>(value.b)};
+  for (const RayTree& tree : samples) {
+    for (const RayNode& n : tree.rays) {
+      for (const auto& [id, hit] : n.spheres_tested) {
+        if (id < tested_.size()) tested_[id] = true;
+      }
+    }
+  }
+  if (encoding_ == TreeEncoding::cbor) {
+    cbor_head(out_, kCborMap, 3);
+    write_cbor(out_, "pixel");
+    write_cbor(out_, json::array({x, y}));
+    write_cbor(out_, "value");
+    write_cbor(out_, stored);
+    write_cbor(out_, "samples");
+    cbor_head(out_, kCborArray, samples.size());
+    for (const RayTree& tree : samples) {
+      cbor_head(out_, kCborMap, 3);
+      write_cbor(out_, "point");
+      write_cbor(out_, vec(tree.point));
+      write_cbor(out_, "color");
+      write_cbor(out_, vec(tree.root().result.color));
+      write_cbor(out_, "rays");
+      cbor_head(out_, kCborArray, tree.rays.size());
+      for (const RayNode& n : tree.rays) {
+        json j = node_json(scene_, n);
+        nulls_for_non_finite(j);
+        write_cbor(out_, j);
+      }
+      rays_ += tree.rays.size();
+    }
+    return;
+  }
   out_ << (first_pixel_ ? "\n  " : ",\n  ") << "{\"pixel\":" << text(json::array({x, y}))
        << ",\"value\":" << text(stored) << ",\"samples\":[";
   for (size_t i = 0; i < samples.size(); ++i) {
@@ -251,8 +357,39 @@ void RayTreeWriter::write_pixel(int x, int y, const Color& value,
   first_pixel_ = false;
 }
 
+// The spheres the file keeps, after the pixels: their ids are those the rays name.
+void RayTreeWriter::write_spheres() {
+  json spheres = json::array();
+  const auto* tree = dynamic_cast<const SphereTree*>(&accel_);
+  if (tree && sphere_content_ != SphereTreeContent::none) {
+    std::vector<bool> keep = tested_;
+    if (sphere_content_ == SphereTreeContent::all) keep.assign(keep.size(), true);
+    add_ancestors(*tree, keep);
+    spheres = spheres_json(*tree, keep);
+  }
+  spheres_ = spheres.size();
+  if (encoding_ == TreeEncoding::cbor) {
+    write_cbor(out_, "spheres");
+    write_cbor(out_, spheres);
+    return;
+  }
+  out_ << ",\n \"spheres\": [";
+  for (size_t i = 0; i < spheres.size(); ++i)
+    out_ << (i ? ",\n  " : "\n  ")
+         << spheres[i].dump(-1, ' ', false, json::error_handler_t::replace);
+  out_ << (spheres.empty() ? "]" : "\n ]");
+}
+
 uint64_t RayTreeWriter::finish() {
-  out_ << "\n ]\n}\n";
+  if (encoding_ == TreeEncoding::cbor) {
+    out_.put(kCborBreak);  // the pixels
+    write_spheres();
+    out_.put(kCborBreak);  // the document
+  } else {
+    out_ << "\n ]";
+    write_spheres();
+    out_ << "\n}\n";
+  }
   out_.flush();
   if (!out_) throw InputError(path_, "", "a file that can be written", "an error while writing");
   out_.close();

@@ -12,7 +12,7 @@
 #include "scene_link.hpp"
 #include "support/paths.hpp"
 #include "support/run.hpp"
-#include "tree_reader.hpp"
+#include "trace/tree_reader.hpp"
 
 namespace raystep::inspect {
 namespace {

@@ -179,15 +179,15 @@ TEST(InspectCompareCommand, BadSecondFileExitsTwoNamingItAndThePlace) {
   ASSERT_TRUE(in) << t.yours;
   const nlohmann::json good = nlohmann::json::parse(in);
   nlohmann::json version = good, missing = good, other_pixel = good;
-  version["version"] = 2;
+  version["version"] = 3;
   missing["pixels"][0]["samples"][0]["rays"][1].erase("direction");
   other_pixel["pixels"][0]["pixel"] = {231, 150};
   struct Case {
     std::string file, expected;
   };
   const std::vector<Case> cases = {
-      {write(t.dir + "/version-2.json", version.dump(1)),
-       "version-2.json: at /version: expected version 1"},
+      {write(t.dir + "/version-3.json", version.dump(1)),
+       "version-3.json: at /version: expected version 1 or 2"},
       {write(t.dir + "/missing.json", missing.dump(1)),
        "missing.json: at /pixels/0/samples/0/rays/1: expected a member \"direction\""},
       {write(t.dir + "/other-pixel.json", other_pixel.dump(1)),

@@ -10,9 +10,9 @@
 
 #include "support/paths.hpp"
 #include "support/run.hpp"
-#include "tree_reader.hpp"
+#include "trace/tree_reader.hpp"
 
-namespace raystep::inspect {
+namespace raystep {
 namespace {
 
 // This process's peak resident memory since the last reset, in bytes (Linux /proc).
@@ -75,4 +75,4 @@ TEST(tree_reader_memory, pixels_before_the_header_are_read_too) {
 }
 
 }  // namespace
-}  // namespace raystep::inspect
+}  // namespace raystep

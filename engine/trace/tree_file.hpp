@@ -1,8 +1,8 @@
 #pragma once
-// What the inspector knows of a ray-tree file (docs/ray-tree.schema.json): its header and the
-// recorded pixels, as plain data. The rays reuse the engine's records (trace/ray_tree.hpp), so
-// a pixel read from the file and a pixel traced afresh by the engine look the same from here on.
-// No JSON and no VTK in this header.
+// A ray-tree file as plain data (docs/ray-tree.schema.json): its header and the recorded pixels,
+// as read by tree_reader.hpp. The rays reuse the recorder's records (ray_tree.hpp), so a pixel
+// read from a file and a pixel traced afresh (pixel_trace.hpp) look the same to whoever draws
+// them. No JSON here.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -12,15 +12,19 @@
 #include "scene/camera.hpp"
 #include "scene/light.hpp"
 #include "trace/ray_tree.hpp"
+#include "trace/tree_format.hpp"
 
-namespace raystep::inspect {
+namespace raystep {
 
+// One node of the sphere tree, at the index of its id. A file that lists only some spheres
+// (--sphere-tree tested) leaves the others unrecorded: level -1, radius 0.
 struct TreeSphere {
   Vec3 center{0.0};
   double radius = 0.0;
-  int level = 0;
+  int level = -1;
   uint32_t first_child = 0, child_count = 0;
   size_t triangle_count = 0;  // the node's own triangles
+  bool recorded() const { return level >= 0; }
 };
 
 struct TreeObject {
@@ -37,8 +41,8 @@ struct TreeMaterial {
   std::string texture;  // "" = none
 };
 
-// One primary ray's recursion. rays[i].id == i; RayStart::frame is not filled from a file, the
-// frame's rows are kept in `frames` (shown in the panel).
+// One primary ray's recursion. rays[i].id == i. The frames' rows are also kept in `frames`, as
+// the file writes them (shown in the panel).
 struct Sample {
   Vec2 point{0.0};
   Color color{0.0};
@@ -56,7 +60,9 @@ struct PixelTree {
 };
 
 struct TreeFile {
-  std::string path;     // the file read
+  std::string path;  // the file read
+  TreeEncoding encoding = TreeEncoding::json;
+  int version = kRayTreeFormatVersion;
   std::string scene;    // the scene file as the tree names it
   std::string command;  // the command that wrote it
   RenderOptions options;
@@ -67,7 +73,11 @@ struct TreeFile {
   std::vector<TreeObject> objects;
   std::vector<TreeMaterial> materials;
   uint64_t triangle_count = 0;
+  // Indexed by sphere id, as many as the tree had nodes, or empty when the file lists none
+  // (no sphere tree was used, or --sphere-tree none): `sphere_content` says which are recorded.
   std::vector<TreeSphere> spheres;
+  SphereTreeContent sphere_content = SphereTreeContent::all;
+  uint32_t sphere_count = 0;  // the nodes of the tree the rays were traced with
   std::vector<PixelTree> pixels;
 };
 
@@ -78,4 +88,4 @@ struct NodeRef {
   friend bool operator==(const NodeRef&, const NodeRef&) = default;
 };
 
-}  // namespace raystep::inspect
+}  // namespace raystep
