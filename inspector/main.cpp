@@ -1,9 +1,8 @@
-// raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md). Reads the
-// JSON that `raystep trace` writes, loads the scene it names with the engine,
-// and shows the rays, hit points, normals, lights, camera and bounding spheres;
-// clicking the rendered image traces another pixel. Headless: --screenshot and
-// --export-vtp. With --compare, a second tree of the same pixel (the student's)
-// is drawn over the first in its own style.
+// raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md). Reads the JSON that
+// `raystep trace` writes, loads the scene it names with the engine, and shows the rays, hit
+// points, normals, lights, camera and bounding spheres; clicking the rendered image traces
+// another pixel. Headless: --screenshot and --export-vtp. With --compare, a second tree of the
+// same pixel (the student's) is drawn over the first in its own style.
 
 #include <vtkVersionMacros.h>
 
@@ -65,158 +64,126 @@ struct Args {
 // --kind: "all", or one kind of ray.
 std::vector<std::string> kind_choices() {
   std::vector<std::string> choices = {"all"};
-  for (const auto &name : ray_kind_names())
-    choices.push_back(name);
+  for (const auto& name : ray_kind_names()) choices.push_back(name);
   return choices;
 }
 
 // "A<separator>B", two whole numbers.
-std::pair<int64_t, int64_t> parse_pair(const std::string &option,
-                                       const std::string &text, char separator,
-                                       const char *what) {
+std::pair<int64_t, int64_t> parse_pair(const std::string& option, const std::string& text,
+                                       char separator, const char* what) {
   const auto at = text.find(separator);
   const auto a = parse_whole_number(std::string_view(text).substr(0, at));
-  const auto b =
-      at == std::string::npos
-          ? std::nullopt
-          : parse_whole_number(std::string_view(text).substr(at + 1));
-  if (!a || !b)
-    throw InputError("command line", option, what, "\"" + text + "\"");
+  const auto b = at == std::string::npos
+                     ? std::nullopt
+                     : parse_whole_number(std::string_view(text).substr(at + 1));
+  if (!a || !b) throw InputError("command line", option, what, "\"" + text + "\"");
   return {*a, *b};
 }
 
-std::pair<double, double> parse_point(const std::string &option,
-                                      const std::string &text) {
+std::pair<double, double> parse_point(const std::string& option, const std::string& text) {
   double a = 0, b = 0;
   char sep = 0, extra = 0;
   // std::isfinite: sscanf reads "nan" and "inf" as numbers.
-  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &a, &sep, &b, &extra) != 3 ||
-      sep != ',' || !std::isfinite(a) || !std::isfinite(b)) {
-    throw InputError("command line", option,
-                     "X,Y (window pixels from the top-left corner)",
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c", &a, &sep, &b, &extra) != 3 || sep != ',' ||
+      !std::isfinite(a) || !std::isfinite(b)) {
+    throw InputError("command line", option, "X,Y (window pixels from the top-left corner)",
                      "\"" + text + "\"");
   }
   return {a, b};
 }
 
-// CLI::Range lets NaN through (every comparison with NaN is false); this does
-// not.
+// CLI::Range lets NaN through (every comparison with NaN is false); this does not.
 CLI::Validator finite_range(double min, double max) {
-  const std::string range =
-      "from " + std::to_string(min) + " to " + std::to_string(max);
+  const std::string range = "from " + std::to_string(min) + " to " + std::to_string(max);
   return CLI::Validator(
-      [min, max, range](std::string &input) -> std::string {
+      [min, max, range](std::string& input) -> std::string {
         double value = 0;
-        const bool inside = CLI::detail::lexical_cast(input, value) &&
-                            value >= min && value <= max;
+        const bool inside = CLI::detail::lexical_cast(input, value) && value >= min && value <= max;
         return inside ? "" : "expected a number " + range + ", found " + input;
       },
       "NUMBER " + range);
 }
 
-int run(const Args &a) {
-  // Every option's text first, before the files are read or a display is
-  // needed.
+int run(const Args& a) {
+  // Every option's text first, before the files are read or a display is needed.
   std::vector<std::pair<double, double>> clicks;
-  for (const auto &c : a.click_at)
-    clicks.push_back(parse_point("--click-at", c));
+  for (const auto& c : a.click_at) clicks.push_back(parse_point("--click-at", c));
   TreeFile tree = read_tree_file(a.tree);
-  if (a.pixel_index < 0 ||
-      a.pixel_index >= static_cast<int>(tree.pixels.size())) {
-    throw InputError("command line", "--pixel-index",
-                     "a pixel of " + a.tree + " (0 to " +
-                         std::to_string(tree.pixels.size() - 1) + ")",
-                     std::to_string(a.pixel_index));
+  if (a.pixel_index < 0 || a.pixel_index >= static_cast<int>(tree.pixels.size())) {
+    throw InputError(
+        "command line", "--pixel-index",
+        "a pixel of " + a.tree + " (0 to " + std::to_string(tree.pixels.size() - 1) + ")",
+        std::to_string(a.pixel_index));
   }
   ViewOptions o;
-  const auto [w, h] = parse_pair("--size", a.size, 'x',
-                                 "WxH (two whole numbers, e.g. 1280x800)");
+  const auto [w, h] = parse_pair("--size", a.size, 'x', "WxH (two whole numbers, e.g. 1280x800)");
   if (w < 200 || h < 150 || w > 8192 || h > 8192) {
-    throw InputError("command line", "--size",
-                     "a size from 200x150 to 8192x8192", a.size);
+    throw InputError("command line", "--size", "a size from 200x150 to 8192x8192", a.size);
   }
   o.width = static_cast<int>(w);
   o.height = static_cast<int>(h);
-  o.view = *value_in(kViewPresetNames, a.view); // one_of has checked the names
+  o.view = *value_in(kViewPresetNames, a.view);  // one_of has checked the names
   o.opacity = a.opacity;
   o.spheres = *value_in(kSphereModeNames, a.spheres);
-  if (o.spheres == SphereMode::all &&
-      tree.sphere_content != SphereTreeContent::all && tree.sphere_count > 0) {
+  if (o.spheres == SphereMode::all && tree.sphere_content != SphereTreeContent::all &&
+      tree.sphere_count > 0) {
     std::cerr << "note: " << a.tree << " lists "
-              << (tree.sphere_content == SphereTreeContent::none
-                      ? "none"
-                      : "only the tested")
+              << (tree.sphere_content == SphereTreeContent::none ? "none" : "only the tested")
               << " of the sphere tree's " << tree.sphere_count
-              << " spheres; --spheres all shows those it has (trace with "
-                 "--sphere-tree all for "
+              << " spheres; --spheres all shows those it has (trace with --sphere-tree all for "
                  "the whole tree)\n";
   }
   o.sphere_level = a.sphere_level;
   o.filter.generation = a.generation;
   // --kind all leaves the filter at -1, every kind.
-  if (const auto kind = parse_ray_kind(a.kind))
-    o.filter.kind = static_cast<int>(*kind);
+  if (const auto kind = parse_ray_kind(a.kind)) o.filter.kind = static_cast<int>(*kind);
 
   const std::string scene_path = find_scene(tree, a.scene);
-  // The screenshot may not replace any file the run reads, nor anything but a
-  // regular file.
+  // The screenshot may not replace any file the run reads, nor anything but a regular file.
   if (!a.screenshot.empty()) {
-    std::vector<RunFile> inputs = {{a.tree, "the ray-tree file"},
-                                   {scene_path, "the scene file"}};
-    if (!a.compare.empty())
-      inputs.push_back({a.compare, "the --compare tree"});
-    if (!a.image.empty())
-      inputs.push_back({a.image, "the --image picture"});
+    std::vector<RunFile> inputs = {{a.tree, "the ray-tree file"}, {scene_path, "the scene file"}};
+    if (!a.compare.empty()) inputs.push_back({a.compare, "the --compare tree"});
+    if (!a.image.empty()) inputs.push_back({a.image, "the --image picture"});
     check_output_target("--screenshot", a.screenshot, inputs);
   }
   std::vector<std::string> warnings;
   Scene scene = load_scene_for(tree, scene_path, &warnings);
-  for (const auto &message : warnings)
-    std::cerr << "warning: " << message << "\n";
+  for (const auto& message : warnings) std::cerr << "warning: " << message << "\n";
   PixelTracer tracer(scene, tree);
 
   int pixel_index = a.pixel_index;
   if (!a.trace_pixel.empty()) {
-    const auto [x, y] = parse_pair("--trace-pixel", a.trace_pixel, ',',
-                                   "X,Y (two whole numbers)");
+    const auto [x, y] = parse_pair("--trace-pixel", a.trace_pixel, ',', "X,Y (two whole numbers)");
     if (x < 0 || y < 0 || x >= tree.camera.width || y >= tree.camera.height) {
       throw InputError("command line", "--trace-pixel " + a.trace_pixel,
-                       "a pixel inside the " +
-                           std::to_string(tree.camera.width) + "x" +
+                       "a pixel inside the " + std::to_string(tree.camera.width) + "x" +
                            std::to_string(tree.camera.height) + " image",
                        std::to_string(x) + "," + std::to_string(y));
     }
-    tree.pixels.push_back(
-        tracer.trace(static_cast<int>(x), static_cast<int>(y)));
+    tree.pixels.push_back(tracer.trace(static_cast<int>(x), static_cast<int>(y)));
     pixel_index = static_cast<int>(tree.pixels.size()) - 1;
   }
-  for (const auto &note : tracer.notes())
-    std::cerr << "note: " << note << "\n";
+  for (const auto& note : tracer.notes()) std::cerr << "note: " << note << "\n";
 
-  // The second tree: read and checked like the first, against the same scene,
-  // at the same pixel.
+  // The second tree: read and checked like the first, against the same scene, at the same pixel.
   std::optional<Comparison> comparison;
   if (!a.compare.empty()) {
     TreeFile second = read_tree_file(a.compare);
     std::vector<std::string> second_warnings;
     load_scene_for(second, scene_path, &second_warnings);
-    for (const auto &message : second_warnings)
-      std::cerr << "warning: " << message << "\n";
-    comparison = match_comparison(tree, tree.pixels[pixel_index],
-                                  std::move(second), a.compare_label);
+    for (const auto& message : second_warnings) std::cerr << "warning: " << message << "\n";
+    comparison =
+        match_comparison(tree, tree.pixels[pixel_index], std::move(second), a.compare_label);
     comparison->first_label = a.label;
-    std::cout << "compared with " << comparison->label << " (" << a.compare
-              << "), pixel " << comparison->x << "," << comparison->y << ":\n";
-    for (const auto &o : comparison->options)
-      std::cout << "  " << o << "\n";
-    std::cout << describe_difference(comparison->difference, comparison->label,
-                                     a.label)
-              << "\n";
+    std::cout << "compared with " << comparison->label << " (" << a.compare << "), pixel "
+              << comparison->x << "," << comparison->y << ":\n";
+    for (const auto& o : comparison->options) std::cout << "  " << o << "\n";
+    std::cout << describe_difference(comparison->difference, comparison->label, a.label) << "\n";
     o.compare = &*comparison;
   }
 
   if (!a.select.empty()) {
-    const PixelTree &p = tree.pixels[pixel_index];
+    const PixelTree& p = tree.pixels[pixel_index];
     int64_t sample = 0, id = 0;
     if (a.select.find(':') == std::string::npos) {
       const auto only = parse_whole_number(a.select);
@@ -225,11 +192,10 @@ int run(const Args &a) {
                          "\"" + a.select + "\"");
       id = *only;
     } else {
-      std::tie(sample, id) =
-          parse_pair("--select", a.select, ':', "a ray id, or SAMPLE:ID");
+      std::tie(sample, id) = parse_pair("--select", a.select, ':', "a ray id, or SAMPLE:ID");
     }
-    if (sample < 0 || sample >= static_cast<int64_t>(p.samples.size()) ||
-        id < 0 || id >= static_cast<int64_t>(p.samples[sample].rays.size())) {
+    if (sample < 0 || sample >= static_cast<int64_t>(p.samples.size()) || id < 0 ||
+        id >= static_cast<int64_t>(p.samples[sample].rays.size())) {
       throw InputError("command line", "--select", "a ray of the pixel's tree",
                        "\"" + a.select + "\"");
     }
@@ -237,48 +203,37 @@ int run(const Args &a) {
   }
 
   if (!a.export_vtp.empty()) {
-    const VtpExport e = export_vtp(a.export_vtp, tree,
-                                   scene); // every pixel, not only the shown
-    for (const auto &f : e.files)
-      std::cout << "wrote " << f.path << ": " << f.cells << " cells\n";
+    const VtpExport e = export_vtp(a.export_vtp, tree, scene);  // every pixel, not only the shown
+    for (const auto& f : e.files) std::cout << "wrote " << f.path << ": " << f.cells << " cells\n";
     std::cout << "wrote " << e.index << ": the " << e.files.size()
               << " files above as blocks (open it in ParaView)\n";
   }
-  const bool headless = !a.screenshot.empty() || !a.click_at.empty() ||
-                        a.print_screen || !a.press.empty() || a.print_panel;
-  if (!a.export_vtp.empty() && !headless)
-    return 0;
+  const bool headless = !a.screenshot.empty() || !a.click_at.empty() || a.print_screen ||
+                        !a.press.empty() || a.print_panel;
+  if (!a.export_vtp.empty() && !headless) return 0;
 
   Image image;
-  if (!a.image.empty())
-    image = read_render(a.image, tree); // bad input before the display
+  if (!a.image.empty()) image = read_render(a.image, tree);  // bad input before the display
   if (!have_x_display()) {
-    std::cerr << "error: raystep-inspect needs an X display and there is none "
-                 "(DISPLAY is "
+    std::cerr << "error: raystep-inspect needs an X display and there is none (DISPLAY is "
               << (std::getenv("DISPLAY") ? "unusable" : "not set")
-              << "); for screenshots without a screen run it under `xvfb-run "
-                 "-a`, or use "
+              << "); for screenshots without a screen run it under `xvfb-run -a`, or use "
                  "--export-vtp alone\n";
     return 1;
   }
 
-  if (image.width() == 0 && !a.no_image)
-    image = tracer.preview(480);
+  if (image.width() == 0 && !a.no_image) image = tracer.preview(480);
   o.show_image = image.width() > 0;
   o.offscreen = headless;
 
   InspectorWindow window(tree, scene, tracer, image, pixel_index, o);
   if (headless) {
-    for (const auto &k : a.press)
-      window.press(k);
-    for (const auto &[x, y] : clicks)
-      std::cout << window.click(x, y) << "\n";
-    if (!a.click_at.empty() || a.print_panel)
-      std::cout << "--- panel\n" << window.panel_text();
+    for (const auto& k : a.press) window.press(k);
+    for (const auto& [x, y] : clicks) std::cout << window.click(x, y) << "\n";
+    if (!a.click_at.empty() || a.print_panel) std::cout << "--- panel\n" << window.panel_text();
     if (a.print_panel && !window.help_text().empty())
       std::cout << "--- help\n" << window.help_text() << "\n";
-    if (a.print_screen)
-      std::cout << window.describe_screen();
+    if (a.print_screen) std::cout << window.describe_screen();
     if (!a.screenshot.empty()) {
       window.screenshot(a.screenshot);
       std::cout << "wrote " << a.screenshot << "\n";
@@ -289,82 +244,64 @@ int run(const Args &a) {
   return 0;
 }
 
-} // namespace
+}  // namespace
 
-int main(int argc, char **argv) {
-  CLI::App app{
-      "raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md)"};
+int main(int argc, char** argv) {
+  CLI::App app{"raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md)"};
   app.set_version_flag(
       "--version",
       [] {
-        return version_text("raystep-inspect",
-                            {{"CLI11", CLI11_VERSION}, {"VTK", VTK_VERSION}});
+        return version_text("raystep-inspect", {{"CLI11", CLI11_VERSION}, {"VTK", VTK_VERSION}});
       },
       "Print the version of raystep and of the libraries it uses, and exit");
   Args a;
-  app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`")
-      ->required();
-  app.add_option("--scene", a.scene,
-                 "Scene file (default: the one the tree names)");
+  app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`")->required();
+  app.add_option("--scene", a.scene, "Scene file (default: the one the tree names)");
   app.add_option("--pixel-index", a.pixel_index,
                  "Which of the tree's pixels to show (0 = the first)")
       ->capture_default_str();
-  app.add_option(
-      "--trace-pixel", a.trace_pixel,
-      "Trace pixel X,Y with the engine and show it (as a click on the image)");
-  app.add_option("--screenshot", a.screenshot,
-                 "Render to this PNG without a window and exit");
-  app.add_option("--size", a.size, "Window or screenshot size WxH")
-      ->capture_default_str();
+  app.add_option("--trace-pixel", a.trace_pixel,
+                 "Trace pixel X,Y with the engine and show it (as a click on the image)");
+  app.add_option("--screenshot", a.screenshot, "Render to this PNG without a window and exit");
+  app.add_option("--size", a.size, "Window or screenshot size WxH")->capture_default_str();
   app.add_option("--view", a.view, "Camera preset")
       ->check(cli::one_of(names_in(kViewPresetNames)))
       ->capture_default_str();
   app.add_option("--export-vtp", a.export_vtp,
-                 "Write every pixel's rays (with their weights, t and "
-                 "contributions), hits, "
-                 "spheres, meshes, camera, lights as .vtp files here, and "
-                 "ray-tree.vtm that lists "
+                 "Write every pixel's rays (with their weights, t and contributions), hits, "
+                 "spheres, meshes, camera, lights as .vtp files here, and ray-tree.vtm that lists "
                  "them");
   app.add_option("--opacity", a.opacity, "Mesh opacity")
       ->check(finite_range(0.0, 1.0))
       ->capture_default_str();
-  app.add_option(
-         "--spheres", a.spheres,
-         "Bounding spheres: tested (by the rays shown), all (one level), none")
+  app.add_option("--spheres", a.spheres,
+                 "Bounding spheres: tested (by the rays shown), all (one level), none")
       ->check(cli::one_of(names_in(kSphereModeNames)))
       ->capture_default_str();
   app.add_option("--sphere-level", a.sphere_level,
                  "The sphere tree's level shown with --spheres all")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
-  app.add_option(
-      "--image", a.image,
-      "The rendered image to show (default: a small render made here)");
-  app.add_flag("--no-image", a.no_image,
-               "Show no rendered image (and render none)");
-  app.add_option("--select", a.select,
-                 "Select this ray at start: ID, or SAMPLE:ID with --aa");
-  app.add_option("--generation", a.generation,
-                 "Show only rays of this generation")
+  app.add_option("--image", a.image,
+                 "The rendered image to show (default: a small render made here)");
+  app.add_flag("--no-image", a.no_image, "Show no rendered image (and render none)");
+  app.add_option("--select", a.select, "Select this ray at start: ID, or SAMPLE:ID with --aa");
+  app.add_option("--generation", a.generation, "Show only rays of this generation")
       ->check(CLI::Range(0, 1000));
   app.add_option("--kind", a.kind, "Show only rays of this kind")
       ->check(cli::one_of(kind_choices()))
       ->capture_default_str();
   app.add_option("--compare", a.compare,
-                 "A second ray tree of the same pixel (yours), drawn over the "
-                 "first, dashed");
-  app.add_option("--compare-label", a.compare_label,
-                 "What the legend calls the second tree")
+                 "A second ray tree of the same pixel (yours), drawn over the first, dashed");
+  app.add_option("--compare-label", a.compare_label, "What the legend calls the second tree")
       ->capture_default_str();
   app.add_option("--label", a.label, "What the comparison calls the first tree")
       ->capture_default_str();
-  // For tests: programmatic clicks and the projected positions of what is
-  // drawn.
+  // For tests: programmatic clicks and the projected positions of what is drawn.
   app.add_option("--click-at", a.click_at,
                  "Click at window pixel X,Y (from the top-left), headless")
       ->group("");
-  app.add_option("--press", a.press,
-                 "Press this key (X key name), headless, before the clicks")
+  app.add_option("--press", a.press, "Press this key (X key name), headless, before the clicks")
       ->group("");
   app.add_flag("--print-panel", a.print_panel,
                "Print the panel's text (and the help when shown), headless")
@@ -374,21 +311,19 @@ int main(int argc, char **argv) {
       ->group("");
   try {
     app.parse(argc, argv);
-  } catch (const CLI::Success &e) {
-    return app.exit(e); // --help, --version
-  } catch (const CLI::ParseError &e) {
-    // In the words of raystep's errors, with a did-you-mean
-    // (cli/command_line_errors.hpp).
-    std::cerr << "error: " << cli::command_line_error(e, app, "raystep-inspect")
-              << "\n";
+  } catch (const CLI::Success& e) {
+    return app.exit(e);  // --help, --version
+  } catch (const CLI::ParseError& e) {
+    // In the words of raystep's errors, with a did-you-mean (cli/command_line_errors.hpp).
+    std::cerr << "error: " << cli::command_line_error(e, app, "raystep-inspect") << "\n";
     return kExitBadInput;
   }
   try {
     return run(a);
-  } catch (const InputError &e) {
+  } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::exception &e) {
+  } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }

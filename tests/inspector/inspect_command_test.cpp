@@ -1,11 +1,9 @@
-// `raystep-inspect` end to end, run as a program (this suite links no VTK; the
-// inspector's own VTK-linked tests are in inspector/tests/). The window tests
-// need an X display: ctest runs under `xvfb-run -a` (scripts/test.sh); run
-// alone without one, each command is wrapped in xvfb-run.
+// `raystep-inspect` end to end, run as a program (this suite links no VTK; the inspector's own
+// VTK-linked tests are in inspector/tests/). The window tests need an X display: ctest runs under
+// `xvfb-run -a` (scripts/test.sh); run alone without one, each command is wrapped in xvfb-run.
 //
-// The known tree: the showcase at 200x150, stage hierarchies, pixel 168,90 --
-// the glass ball, whose tree holds primary, reflected, refracted and shadow
-// rays and feelers blocked by glass.
+// The known tree: the showcase at 200x150, stage hierarchies, pixel 168,90 -- the glass ball,
+// whose tree holds primary, reflected, refracted and shadow rays and feelers blocked by glass.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,11 +33,10 @@ using test::source_path;
 
 using test::display_prefix;
 using test::inspector_built;
-std::string sh_quote(const std::string &s) { return test::shell_quote(s); }
+std::string sh_quote(const std::string& s) { return test::shell_quote(s); }
 std::string inspect() { return test::inspect_program(); }
 
-// The colours of docs/inspector.md (inspector/drawing.cpp, palette::style), as
-// 8-bit values / 255.
+// The colours of docs/inspector.md (inspector/drawing.cpp, palette::style), as 8-bit values / 255.
 const std::map<std::string, Color> kStyleColors = {
     {"primary", {1.00, 0.80, 0.10}},   {"reflected", {0.20, 0.60, 1.00}},
     {"refracted", {0.15, 0.90, 0.35}}, {"shadow", {0.75, 0.45, 1.00}},
@@ -50,22 +47,18 @@ const std::map<std::string, Color> kStyleColors = {
 struct Known {
   std::string dir, tree, lesson_tree;
 };
-const Known &known() {
+const Known& known() {
   static const Known k = [] {
     Known out;
-    // One folder per test: ctest runs the tests in parallel processes, each
-    // tracing its own.
-    out.dir = output_dir(
-        std::string("InspectCommand.") +
-        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    // One folder per test: ctest runs the tests in parallel processes, each tracing its own.
+    out.dir = output_dir(std::string("InspectCommand.") +
+                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     out.tree = out.dir + "/glass.json";
     out.lesson_tree = out.dir + "/lesson1.json";
     // Absolute scene paths, so the inspector finds the scene from any folder.
     run_command(
-        sh_quote(bin_path("raystep")) + " trace " +
-        sh_quote(source_path("scenes/showcase.json")) +
-        " --stage hierarchies --width 200 --height 150 --pixel 168,90 -o " +
-        sh_quote(out.tree));
+        sh_quote(bin_path("raystep")) + " trace " + sh_quote(source_path("scenes/showcase.json")) +
+        " --stage hierarchies --width 200 --height 150 --pixel 168,90 -o " + sh_quote(out.tree));
     run_command(sh_quote(bin_path("raystep")) + " trace " +
                 sh_quote(source_path("lessons/01-primary-rays/scene.json")) +
                 " --pixel 100,150 -o " + sh_quote(out.lesson_tree));
@@ -74,23 +67,21 @@ const Known &known() {
   return k;
 }
 
-test::RunResult inspect_run(const std::string &args) {
+test::RunResult inspect_run(const std::string& args) {
   return run_command(display_prefix() + inspect() + " " + args);
 }
 
 struct ScreenSegment {
   int sample = 0, id = 0;
-  std::string
-      kind; // "segment" lines: the ray's kind; "style" lines: how it is drawn
+  std::string kind;  // "segment" lines: the ray's kind; "style" lines: how it is drawn
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 struct Screen {
-  std::vector<ScreenSegment> segments, styles, hits; // hits: x0, y0
-  std::array<double, 6> image{-1, -1, -1,
-                              -1, 0,  0}; // x0 y0 x1 y1 (window, y down), W, H
+  std::vector<ScreenSegment> segments, styles, hits;  // hits: x0, y0
+  std::array<double, 6> image{-1, -1, -1, -1, 0, 0};  // x0 y0 x1 y1 (window, y down), W, H
 };
 
-Screen parse_screen(const std::string &output) {
+Screen parse_screen(const std::string& output) {
   Screen s;
   std::istringstream in(output);
   std::string line;
@@ -100,8 +91,7 @@ Screen parse_screen(const std::string &output) {
     l >> word;
     ScreenSegment seg;
     if (word == "segment" || word == "style") {
-      l >> seg.sample >> seg.id >> seg.kind >> seg.x0 >> seg.y0 >> seg.x1 >>
-          seg.y1;
+      l >> seg.sample >> seg.id >> seg.kind >> seg.x0 >> seg.y0 >> seg.x1 >> seg.y1;
       (word == "segment" ? s.segments : s.styles).push_back(seg);
     } else if (word == "hit") {
       l >> seg.sample >> seg.id >> seg.x0 >> seg.y0;
@@ -109,40 +99,37 @@ Screen parse_screen(const std::string &output) {
       seg.y1 = seg.y0;
       s.hits.push_back(seg);
     } else if (word == "image") {
-      for (double &v : s.image)
-        l >> v;
+      for (double& v : s.image) l >> v;
     }
   }
   return s;
 }
 
-double distance_to_segment(double x, double y, const ScreenSegment &s) {
+double distance_to_segment(double x, double y, const ScreenSegment& s) {
   const double dx = s.x1 - s.x0, dy = s.y1 - s.y0, len2 = dx * dx + dy * dy;
   const double t =
-      len2 > 0
-          ? std::clamp(((x - s.x0) * dx + (y - s.y0) * dy) / len2, 0.0, 1.0)
-          : 0.0;
+      len2 > 0 ? std::clamp(((x - s.x0) * dx + (y - s.y0) * dy) / len2, 0.0, 1.0) : 0.0;
   return std::hypot(s.x0 + t * dx - x, s.y0 + t * dy - y);
 }
 
-bool near_color(const Color &a, const Color &b, double tolerance) {
+bool near_color(const Color& a, const Color& b, double tolerance) {
   return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance &&
          std::abs(a.b - b.b) <= tolerance;
 }
 
-const char *kSideView = " --view side --size 960x640 ";
+const char* kSideView = " --view side --size 960x640 ";
 
 TEST(InspectCommand, ScreenshotIsNotBlankAndHoldsEveryRayKindsColour) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
+  const Known& k = known();
   ASSERT_TRUE(fs::exists(k.tree));
   const std::string shot = k.dir + "/kinds.png";
-  // Meshes and spheres off and the legend hidden (key 8), so that only the rays
-  // carry these colours.
-  const auto r = inspect_run(sh_quote(k.tree) + kSideView +
-                             "--opacity 0 --spheres none --no-image --press 8 "
-                             "--print-screen --screenshot " +
-                             sh_quote(shot));
+  // Meshes and spheres off and the legend hidden (key 8), so that only the rays carry these
+  // colours.
+  const auto r =
+      inspect_run(sh_quote(k.tree) + kSideView +
+                  "--opacity 0 --spheres none --no-image --press 8 --print-screen --screenshot " +
+                  sh_quote(shot));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Screen screen = parse_screen(r.output);
   const Image image = read_image_codes(shot);
@@ -150,28 +137,24 @@ TEST(InspectCommand, ScreenshotIsNotBlankAndHoldsEveryRayKindsColour) {
   ASSERT_EQ(image.height(), 640);
 
   std::set<std::string> styles;
-  for (const auto &s : screen.styles)
-    styles.insert(s.kind);
+  for (const auto& s : screen.styles) styles.insert(s.kind);
   // The known tree has all five.
-  EXPECT_EQ(styles, (std::set<std::string>{"primary", "reflected", "refracted",
-                                           "shadow", "blocked"}))
+  EXPECT_EQ(styles,
+            (std::set<std::string>{"primary", "reflected", "refracted", "shadow", "blocked"}))
       << r.output;
 
-  for (const std::string &style : styles) {
+  for (const std::string& style : styles) {
     const Color want = kStyleColors.at(style);
     int count = 0;
     for (int y = 0; y < image.height(); ++y)
       for (int x = 0; x < image.width(); ++x)
         count += near_color(image.at(x, y), want, 0.03) ? 1 : 0;
-    EXPECT_GE(count, 8) << style << ": too few pixels of its colour in "
-                        << shot;
+    EXPECT_GE(count, 8) << style << ": too few pixels of its colour in " << shot;
 
-    // And the colour is where the segment is projected: along some segment of
-    // that style.
+    // And the colour is where the segment is projected: along some segment of that style.
     bool found = false;
-    for (const auto &s : screen.styles) {
-      if (s.kind != style || found)
-        continue;
+    for (const auto& s : screen.styles) {
+      if (s.kind != style || found) continue;
       for (double t : {0.5, 0.3, 0.7, 0.2, 0.8}) {
         const int cx = static_cast<int>(std::lround(s.x0 + t * (s.x1 - s.x0)));
         const int cy = static_cast<int>(std::lround(s.y0 + t * (s.y1 - s.y0)));
@@ -183,18 +166,15 @@ TEST(InspectCommand, ScreenshotIsNotBlankAndHoldsEveryRayKindsColour) {
           }
       }
     }
-    EXPECT_TRUE(found) << style
-                       << ": its colour is not on its projected segments in "
-                       << shot;
+    EXPECT_TRUE(found) << style << ": its colour is not on its projected segments in " << shot;
   }
 }
 
 TEST(InspectCommand, DefaultScreenshotIsNotBlank) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
+  const Known& k = known();
   const std::string shot = k.dir + "/default.png";
-  const auto r = inspect_run(sh_quote(k.tree) +
-                             " --size 800x500 --screenshot " + sh_quote(shot));
+  const auto r = inspect_run(sh_quote(k.tree) + " --size 800x500 --screenshot " + sh_quote(shot));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Image image = read_image_codes(shot);
   ASSERT_EQ(image.width(), 800);
@@ -202,8 +182,7 @@ TEST(InspectCommand, DefaultScreenshotIsNotBlank) {
   for (int y = 0; y < image.height(); y += 2)
     for (int x = 0; x < image.width(); x += 2) {
       const Color c = image.at(x, y);
-      colours.insert(
-          {int(c.r * 255 + 0.5), int(c.g * 255 + 0.5), int(c.b * 255 + 0.5)});
+      colours.insert({int(c.r * 255 + 0.5), int(c.g * 255 + 0.5), int(c.b * 255 + 0.5)});
     }
   EXPECT_GT(colours.size(), 200u) << "a nearly uniform screenshot: " << shot;
   int gold = 0;
@@ -215,37 +194,31 @@ TEST(InspectCommand, DefaultScreenshotIsNotBlank) {
 
 TEST(InspectCommand, ClickAtASegmentsProjectedPositionSelectsItsRay) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
-  // The fit view of a large window, where the rays inside the glass ball are
-  // far enough apart.
-  const std::string common =
-      sh_quote(k.tree) + " --view fit --size 1400x900 --no-image";
+  const Known& k = known();
+  // The fit view of a large window, where the rays inside the glass ball are far enough apart.
+  const std::string common = sh_quote(k.tree) + " --view fit --size 1400x900 --no-image";
   const auto listing = inspect_run(common + " --print-screen");
   ASSERT_EQ(listing.exit_code, 0) << listing.output;
   const Screen screen = parse_screen(listing.output);
   ASSERT_FALSE(screen.segments.empty()) << listing.output;
 
-  // For each ray, a point on one of its segments that is well away from every
-  // other ray's segments and hit points (the picker's tolerance is 8 pixels).
+  // For each ray, a point on one of its segments that is well away from every other ray's
+  // segments and hit points (the picker's tolerance is 8 pixels).
   std::vector<std::pair<int, std::array<double, 2>>> targets;
   std::map<int, std::string> kinds;
-  for (const auto &s : screen.segments) {
+  for (const auto& s : screen.segments) {
     kinds[s.id] = s.kind;
-    if (std::hypot(s.x1 - s.x0, s.y1 - s.y0) < 25)
-      continue;
+    if (std::hypot(s.x1 - s.x0, s.y1 - s.y0) < 25) continue;
     bool taken = false;
-    for (const auto &t : targets)
-      taken = taken || t.first == s.id;
-    if (taken)
-      continue;
+    for (const auto& t : targets) taken = taken || t.first == s.id;
+    if (taken) continue;
     for (double f : {0.5, 0.4, 0.6, 0.3, 0.7, 0.2, 0.8, 0.1, 0.9}) {
       const double x = s.x0 + f * (s.x1 - s.x0), y = s.y0 + f * (s.y1 - s.y0);
-      if (x < 5 || y < 5 || x > 1395 || y > 895)
-        continue;
+      if (x < 5 || y < 5 || x > 1395 || y > 895) continue;
       bool clear = true;
-      for (const auto &o : screen.segments)
+      for (const auto& o : screen.segments)
         clear = clear && (o.id == s.id || distance_to_segment(x, y, o) > 12);
-      for (const auto &h : screen.hits)
+      for (const auto& h : screen.hits)
         clear = clear && (h.id == s.id || std::hypot(h.x0 - x, h.y0 - y) > 12);
       if (clear) {
         targets.push_back({s.id, {x, y}});
@@ -253,97 +226,82 @@ TEST(InspectCommand, ClickAtASegmentsProjectedPositionSelectsItsRay) {
       }
     }
   }
-  // And a hit point clear of the other hit points: a click on it picks the ray
-  // that made it, although the rays it spawned start there too.
-  for (const auto &h : screen.hits) {
+  // And a hit point clear of the other hit points: a click on it picks the ray that made it,
+  // although the rays it spawned start there too.
+  for (const auto& h : screen.hits) {
     bool clear = true;
-    for (const auto &o : screen.hits)
-      clear =
-          clear && (o.id == h.id || std::hypot(o.x0 - h.x0, o.y0 - h.y0) > 14);
+    for (const auto& o : screen.hits)
+      clear = clear && (o.id == h.id || std::hypot(o.x0 - h.x0, o.y0 - h.y0) > 14);
     if (clear) {
       targets.push_back({h.id, {h.x0, h.y0}});
       break;
     }
   }
   std::set<std::string> kinds_tried;
-  for (const auto &t : targets)
-    kinds_tried.insert(kinds[t.first]);
+  for (const auto& t : targets) kinds_tried.insert(kinds[t.first]);
   ASSERT_GE(targets.size(), 6u) << listing.output;
   EXPECT_EQ(kinds_tried.size(), 4u) << "a ray of every kind";
 
   std::string clicks;
   char buf[64];
-  for (const auto &t : targets) {
-    std::snprintf(buf, sizeof buf, " --click-at %.1f,%.1f", t.second[0],
-                  t.second[1]);
+  for (const auto& t : targets) {
+    std::snprintf(buf, sizeof buf, " --click-at %.1f,%.1f", t.second[0], t.second[1]);
     clicks += buf;
   }
   const auto r = inspect_run(common + clicks);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::istringstream in(r.output);
   std::string line;
-  for (const auto &t : targets) {
+  for (const auto& t : targets) {
     ASSERT_TRUE(std::getline(in, line));
-    EXPECT_EQ(line.rfind("picked ray " + std::to_string(t.first) +
-                             " (sample 0): " + kinds[t.first],
-                         0),
-              0u)
+    EXPECT_EQ(
+        line.rfind("picked ray " + std::to_string(t.first) + " (sample 0): " + kinds[t.first], 0),
+        0u)
         << "click at " << t.second[0] << "," << t.second[1] << ": " << line;
   }
   // The last pick's fields are in the panel.
-  EXPECT_NE(r.output.find("--- panel\nray " +
-                          std::to_string(targets.back().first) + ":"),
+  EXPECT_NE(r.output.find("--- panel\nray " + std::to_string(targets.back().first) + ":"),
             std::string::npos)
       << r.output;
 
   // Far from everything: nothing.
   const auto none = inspect_run(common + " --click-at 3,450");
-  EXPECT_NE(none.output.find("picked nothing"), std::string::npos)
-      << none.output;
+  EXPECT_NE(none.output.find("picked nothing"), std::string::npos) << none.output;
 }
 
 TEST(InspectCommand, PanelShowsTheRecordedFieldsAndKeysStepThroughTheTree) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
-  const std::string common =
-      sh_quote(k.tree) + " --size 640x400 --no-image --print-panel";
+  const Known& k = known();
+  const std::string common = sh_quote(k.tree) + " --size 640x400 --no-image --print-panel";
   auto r = inspect_run(common + " --select 0");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char *field :
-       {"ray 0: primary, generation 0, children", "hit \"glass ball\"",
-        "coefficients: part", "Kr ", "Kt ", "Fresnel 0.", "light 0 (feeler",
-        "contributions: local", "reflected Kr*Ir", "colour (", "spheres (",
-        "frame M:"}) {
-    EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n"
-                                                       << r.output;
+  for (const char* field :
+       {"ray 0: primary, generation 0, children", "hit \"glass ball\"", "coefficients: part", "Kr ",
+        "Kt ", "Fresnel 0.", "light 0 (feeler", "contributions: local", "reflected Kr*Ir",
+        "colour (", "spheres (", "frame M:"}) {
+    EXPECT_NE(r.output.find(field), std::string::npos) << field << "\n" << r.output;
   }
   // Down: first child; Right: its next sibling; Up: back to the parent.
   const auto tree = [&] {
     std::ifstream in(k.tree);
     return nlohmann::json::parse(in);
   }();
-  const auto &rays = tree["pixels"][0]["samples"][0]["rays"];
+  const auto& rays = tree["pixels"][0]["samples"][0]["rays"];
   const int first = rays[0]["children"][0], second = rays[0]["children"][1];
   r = inspect_run(common + " --select 0 --press Down");
-  EXPECT_NE(r.output.find("ray " + std::to_string(first) + ": "),
-            std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("ray " + std::to_string(first) + ": "), std::string::npos) << r.output;
   r = inspect_run(common + " --select 0 --press Down --press Right");
-  EXPECT_NE(r.output.find("ray " + std::to_string(second) + ": "),
-            std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("ray " + std::to_string(second) + ": "), std::string::npos) << r.output;
   r = inspect_run(common + " --select 0 --press Down --press Right --press Up");
   EXPECT_NE(r.output.find("ray 0: primary"), std::string::npos) << r.output;
   // A shadow feeler blocked by the glass: its blocker and transmittance.
   int blocked = -1;
-  for (const auto &ray : rays) {
-    if (ray["kind"] == "shadow" && ray["hit"] == true && blocked < 0)
-      blocked = ray["id"];
+  for (const auto& ray : rays) {
+    if (ray["kind"] == "shadow" && ray["hit"] == true && blocked < 0) blocked = ray["id"];
   }
   ASSERT_GE(blocked, 0);
   r = inspect_run(common + " --select " + std::to_string(blocked));
-  EXPECT_NE(r.output.find("shadow feeler towards light"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("shadow feeler towards light"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("blocked by "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\"glass ball\""), std::string::npos) << r.output;
   // Esc: the pixel's summary, the whole tree listed.
@@ -351,8 +309,7 @@ TEST(InspectCommand, PanelShowsTheRecordedFieldsAndKeysStepThroughTheTree) {
   EXPECT_NE(r.output.find("pixel 168,90 of "), std::string::npos) << r.output;
   // h: the key help.
   r = inspect_run(common + " --press h");
-  EXPECT_NE(r.output.find("--- help\nraystep-inspect: keys and mouse"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("--- help\nraystep-inspect: keys and mouse"), std::string::npos)
       << r.output;
   r = inspect_run(common + " --press h --press h");
   EXPECT_EQ(r.output.find("--- help"), std::string::npos) << r.output;
@@ -360,7 +317,7 @@ TEST(InspectCommand, PanelShowsTheRecordedFieldsAndKeysStepThroughTheTree) {
 
 TEST(InspectCommand, ClickOnTheImageTracesThatPixel) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
+  const Known& k = known();
   const std::string common = sh_quote(k.tree) + " --size 960x640";
   const auto listing = inspect_run(common + " --print-screen");
   ASSERT_EQ(listing.exit_code, 0) << listing.output;
@@ -370,46 +327,38 @@ TEST(InspectCommand, ClickOnTheImageTracesThatPixel) {
   ASSERT_EQ(screen.image[5], 150);
   // Pixel 45,100 of the 200x150 image: the floor in front of the crate.
   const int px = 45, py = 100;
-  const double x = screen.image[0] +
-                   (px + 0.5) / 200.0 * (screen.image[2] - screen.image[0]);
-  const double y = screen.image[1] +
-                   (py + 0.5) / 150.0 * (screen.image[3] - screen.image[1]);
+  const double x = screen.image[0] + (px + 0.5) / 200.0 * (screen.image[2] - screen.image[0]);
+  const double y = screen.image[1] + (py + 0.5) / 150.0 * (screen.image[3] - screen.image[1]);
   char click[64];
   std::snprintf(click, sizeof click, " --click-at %.2f,%.2f", x, y);
   const auto r = inspect_run(common + click);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  ASSERT_NE(r.output.find("traced pixel 45,100: "), std::string::npos)
-      << r.output;
+  ASSERT_NE(r.output.find("traced pixel 45,100: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("pixel 45,100 of "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(traced here)"), std::string::npos) << r.output;
 
   // The same pixel traced by `raystep trace` has as many rays.
   const std::string other = k.dir + "/pixel-45-100.json";
   const auto t = run_command(
-      sh_quote(bin_path("raystep")) + " trace " +
-      sh_quote(source_path("scenes/showcase.json")) +
-      " --stage hierarchies --width 200 --height 150 --pixel 45,100 -o " +
-      sh_quote(other));
+      sh_quote(bin_path("raystep")) + " trace " + sh_quote(source_path("scenes/showcase.json")) +
+      " --stage hierarchies --width 200 --height 150 --pixel 45,100 -o " + sh_quote(other));
   ASSERT_EQ(t.exit_code, 0) << t.output;
   std::ifstream in(other);
   const auto tree = nlohmann::json::parse(in);
   const size_t rays = tree["pixels"][0]["samples"][0]["rays"].size();
-  EXPECT_NE(
-      r.output.find("traced pixel 45,100: " + std::to_string(rays) + " rays"),
-      std::string::npos)
+  EXPECT_NE(r.output.find("traced pixel 45,100: " + std::to_string(rays) + " rays"),
+            std::string::npos)
       << r.output;
 }
 
 TEST(InspectCommand, KeysFilterAndToggleLayers) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
-  const std::string common =
-      sh_quote(k.tree) + kSideView + "--no-image --print-screen";
+  const Known& k = known();
+  const std::string common = sh_quote(k.tree) + kSideView + "--no-image --print-screen";
   // k: kind filter, first press shows primary rays only.
   Screen s = parse_screen(inspect_run(common + " --press k").output);
   ASSERT_FALSE(s.segments.empty());
-  for (const auto &seg : s.segments)
-    EXPECT_EQ(seg.kind, "primary");
+  for (const auto& seg : s.segments) EXPECT_EQ(seg.kind, "primary");
   // g g: generation 1 only (the primary ray's children).
   const std::string json_text = [&] {
     std::ifstream in(k.tree);
@@ -419,14 +368,12 @@ TEST(InspectCommand, KeysFilterAndToggleLayers) {
   }();
   const auto tree = nlohmann::json::parse(json_text);
   std::set<int> generation1;
-  for (const auto &ray : tree["pixels"][0]["samples"][0]["rays"]) {
-    if (ray["generation"] == 1)
-      generation1.insert(ray["id"].get<int>());
+  for (const auto& ray : tree["pixels"][0]["samples"][0]["rays"]) {
+    if (ray["generation"] == 1) generation1.insert(ray["id"].get<int>());
   }
   s = parse_screen(inspect_run(common + " --press g --press g").output);
   std::set<int> shown;
-  for (const auto &seg : s.segments)
-    shown.insert(seg.id);
+  for (const auto& seg : s.segments) shown.insert(seg.id);
   EXPECT_EQ(shown, generation1);
   // 2: rays off, 3: hit points off.
   s = parse_screen(inspect_run(common + " --press 2 --press 3").output);
@@ -436,15 +383,14 @@ TEST(InspectCommand, KeysFilterAndToggleLayers) {
 
 TEST(InspectCommand, ViewsAndSphereModesRender) {
   REQUIRE_DISPLAY();
-  const Known &k = known();
+  const Known& k = known();
   for (const std::string args :
-       {"--view camera", "--view top", "--view side",
-        "--view fit --spheres all --sphere-level 2",
+       {"--view camera", "--view top", "--view side", "--view fit --spheres all --sphere-level 2",
         "--view fit --select 2 --press s --press bracketright"}) {
     const std::string shot = k.dir + "/view.png";
     fs::remove(shot);
-    const auto r = inspect_run(sh_quote(k.tree) + " --size 640x400 " + args +
-                               " --screenshot " + sh_quote(shot));
+    const auto r = inspect_run(sh_quote(k.tree) + " --size 640x400 " + args + " --screenshot " +
+                               sh_quote(shot));
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
     EXPECT_TRUE(fs::exists(shot)) << args;
   }
@@ -452,15 +398,14 @@ TEST(InspectCommand, ViewsAndSphereModesRender) {
 
 struct BadCase {
   std::string name;
-  std::function<void(nlohmann::json &)>
-      edit; // applied to the lesson tree; null: use `text`
+  std::function<void(nlohmann::json&)> edit;  // applied to the lesson tree; null: use `text`
   std::string text;
-  std::vector<std::string> expected; // substrings of the message
+  std::vector<std::string> expected;  // substrings of the message
 };
 
 TEST(InspectCommand, BadInputExitsTwoWithAMessageNamingTheFileAndPlace) {
   REQUIRE_INSPECTOR();
-  const Known &k = known();
+  const Known& k = known();
   std::ifstream in(k.lesson_tree);
   ASSERT_TRUE(in) << k.lesson_tree;
   const nlohmann::json good = nlohmann::json::parse(in);
@@ -469,96 +414,74 @@ TEST(InspectCommand, BadInputExitsTwoWithAMessageNamingTheFileAndPlace) {
        nullptr,
        "{\"format\": \"raystep-ray-tree\",\n  \"version\": [1,",
        {"not-json.json: at line 2", "expected valid JSON"}},
-      {"not-a-tree",
-       nullptr,
-       "[1, 2, 3]",
-       {"not-a-tree.json: at /: expected a JSON object"}},
+      {"not-a-tree", nullptr, "[1, 2, 3]", {"not-a-tree.json: at /: expected a JSON object"}},
       {"scene-file",
        nullptr,
        "{\"format\": \"raystep-scene\", \"version\": 1}",
        {"scene-file.json: at /format: expected \"raystep-ray-tree\"",
         "found string \"raystep-scene\""}},
       {"version-3",
-       [](nlohmann::json &j) { j["version"] = 3; },
+       [](nlohmann::json& j) { j["version"] = 3; },
        "",
-       {"version-3.json: at /version: expected version 1 or 2",
-        "found number 3"}},
+       {"version-3.json: at /version: expected version 1 or 2", "found number 3"}},
       {"missing-field",
-       [](nlohmann::json &j) {
-         j["pixels"][0]["samples"][0]["rays"][1].erase("direction");
-       },
+       [](nlohmann::json& j) { j["pixels"][0]["samples"][0]["rays"][1].erase("direction"); },
        "",
-       {"missing-field.json: at /pixels/0/samples/0/rays/1: expected a member "
-        "\"direction\""}},
+       {"missing-field.json: at /pixels/0/samples/0/rays/1: expected a member \"direction\""}},
       {"wrong-type",
-       [](nlohmann::json &j) {
-         j["pixels"][0]["samples"][0]["rays"][0]["hit"] = "yes";
-       },
+       [](nlohmann::json& j) { j["pixels"][0]["samples"][0]["rays"][0]["hit"] = "yes"; },
        "",
-       {"wrong-type.json: at /pixels/0/samples/0/rays/0/hit: expected true or "
-        "false, found string "
+       {"wrong-type.json: at /pixels/0/samples/0/rays/0/hit: expected true or false, found string "
         "\"yes\""}},
       {"bad-child",
-       [](nlohmann::json &j) {
-         j["pixels"][0]["samples"][0]["rays"][0]["children"] = {9};
-       },
+       [](nlohmann::json& j) { j["pixels"][0]["samples"][0]["rays"][0]["children"] = {9}; },
        "",
-       {"bad-child.json: at /pixels/0/samples/0/rays/0/children/0: expected "
-        "the id of a ray whose "
+       {"bad-child.json: at /pixels/0/samples/0/rays/0/children/0: expected the id of a ray whose "
         "parent is 0"}},
       {"triangle-lacking",
-       [](nlohmann::json &j) {
+       [](nlohmann::json& j) {
          j["pixels"][0]["samples"][0]["rays"][0]["surface"]["triangle"] = 5000;
          j["triangle_count"] = 9000;
        },
        "",
-       {"triangle-lacking.json: at "
-        "/pixels/0/samples/0/rays/0/surface/triangle: expected a "
+       {"triangle-lacking.json: at /pixels/0/samples/0/rays/0/surface/triangle: expected a "
         "triangle of",
         "found 5000"}},
       {"blocker-lacking",
-       [](nlohmann::json &j) {
-         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["blockers"] = {
-             70000};
-         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["absorption"] = {
-             1.0};
+       [](nlohmann::json& j) {
+         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["blockers"] = {70000};
+         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["absorption"] = {1.0};
        },
        "",
-       {"blocker-lacking.json: at "
-        "/pixels/0/samples/0/rays/0/lights/0/blockers/0: expected a "
+       {"blocker-lacking.json: at /pixels/0/samples/0/rays/0/lights/0/blockers/0: expected a "
         "triangle of"}},
       {"absorption-count",
-       [](nlohmann::json &j) {
-         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["absorption"] = {
-             1.0, 1.0, 1.0};
+       [](nlohmann::json& j) {
+         j["pixels"][0]["samples"][0]["rays"][0]["lights"][0]["absorption"] = {1.0, 1.0, 1.0};
        },
        "",
-       {"absorption-count.json: at "
-        "/pixels/0/samples/0/rays/0/lights/0/absorption: expected one "
+       {"absorption-count.json: at /pixels/0/samples/0/rays/0/lights/0/absorption: expected one "
         "absorption factor per blocker"}},
       {"object-lacking",
-       [](nlohmann::json &j) {
-         j["pixels"][0]["samples"][0]["rays"][0]["surface"]["object"] = 40;
-       },
+       [](nlohmann::json& j) { j["pixels"][0]["samples"][0]["rays"][0]["surface"]["object"] = 40; },
        "",
-       {"object-lacking.json: at /pixels/0/samples/0/rays/0/surface/object: "
-        "expected an object of "
+       {"object-lacking.json: at /pixels/0/samples/0/rays/0/surface/object: expected an object of "
         "the header"}},
       {"other-scene",
-       [](nlohmann::json &j) { j["triangle_count"] = 557; },
+       [](nlohmann::json& j) { j["triangle_count"] = 557; },
        "",
        {"other-scene.json: at /triangle_count: expected the 556 triangles of"}},
       {"missing-scene",
-       [](nlohmann::json &j) { j["scene"] = "no/such/scene.json"; },
+       [](nlohmann::json& j) { j["scene"] = "no/such/scene.json"; },
        "",
        {"missing-scene.json: at /scene: expected a scene file that exists",
         "\"no/such/scene.json\""}},
       {"no-pixels",
-       [](nlohmann::json &j) { j["pixels"] = nlohmann::json::array(); },
+       [](nlohmann::json& j) { j["pixels"] = nlohmann::json::array(); },
        "",
        {"no-pixels.json: at /pixels: expected at least one pixel"}},
   };
-  for (const BadCase &c : cases) {
+  for (const BadCase& c : cases) {
     const std::string path = k.dir + "/" + c.name + ".json";
     {
       std::ofstream out(path);
@@ -570,60 +493,48 @@ TEST(InspectCommand, BadInputExitsTwoWithAMessageNamingTheFileAndPlace) {
         out << c.text;
       }
     }
-    const auto r = run_command(inspect() + " " + sh_quote(path) +
-                               " --export-vtp " + sh_quote(k.dir + "/bad-vtp"));
+    const auto r = run_command(inspect() + " " + sh_quote(path) + " --export-vtp " +
+                               sh_quote(k.dir + "/bad-vtp"));
     EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.output;
-    for (const auto &e : c.expected)
-      EXPECT_NE(r.output.find(e), std::string::npos)
-          << c.name << ": wants \"" << e << "\"\n"
-          << r.output;
+    for (const auto& e : c.expected)
+      EXPECT_NE(r.output.find(e), std::string::npos) << c.name << ": wants \"" << e << "\"\n"
+                                                     << r.output;
     EXPECT_EQ(r.output.find("Segmentation"), std::string::npos) << r.output;
   }
-  // The command line: a missing tree file, a pixel index beyond the tree, a
-  // scene given that is not there.
+  // The command line: a missing tree file, a pixel index beyond the tree, a scene given that is not
+  // there.
   auto r = run_command(inspect() + " " + sh_quote(k.dir + "/absent.json"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("absent.json: expected a ray-tree file"),
-            std::string::npos)
-      << r.output;
-  r = run_command(inspect() + " " + sh_quote(k.lesson_tree) +
-                  " --pixel-index 4 --export-vtp " +
+  EXPECT_NE(r.output.find("absent.json: expected a ray-tree file"), std::string::npos) << r.output;
+  r = run_command(inspect() + " " + sh_quote(k.lesson_tree) + " --pixel-index 4 --export-vtp " +
                   sh_quote(k.dir + "/bad-vtp"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("at --pixel-index: expected a pixel of"),
-            std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("at --pixel-index: expected a pixel of"), std::string::npos) << r.output;
   r = run_command(inspect() + " " + sh_quote(k.lesson_tree) +
-                  " --scene /no/such.json --export-vtp " +
-                  sh_quote(k.dir + "/bad-vtp"));
+                  " --scene /no/such.json --export-vtp " + sh_quote(k.dir + "/bad-vtp"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("at --scene: expected a scene file that exists"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("at --scene: expected a scene file that exists"), std::string::npos)
       << r.output;
-  r = run_command(inspect() + " " + sh_quote(k.lesson_tree) +
-                  " --view sideways");
+  r = run_command(inspect() + " " + sh_quote(k.lesson_tree) + " --view sideways");
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
 TEST(InspectCommand, ExportVtpNeedsNoDisplayAndCountsCells) {
   REQUIRE_INSPECTOR();
-  const Known &k = known();
+  const Known& k = known();
   const std::string dir = k.dir + "/vtp-lesson";
   // No display at all: the export alone must not open a window.
-  const auto r =
-      run_command("env -u DISPLAY " + inspect() + " " +
-                  sh_quote(k.lesson_tree) + " --export-vtp " + sh_quote(dir));
+  const auto r = run_command("env -u DISPLAY " + inspect() + " " + sh_quote(k.lesson_tree) +
+                             " --export-vtp " + sh_quote(dir));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("rays.vtp: 2 cells"), std::string::npos)
-      << r.output; // primary + feeler
+  EXPECT_NE(r.output.find("rays.vtp: 2 cells"), std::string::npos) << r.output;  // primary + feeler
   EXPECT_NE(r.output.find("hits.vtp: 1 cells"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("meshes.vtp: 556 cells"), std::string::npos)
-      << r.output;
-  for (const char *f : {"rays.vtp", "hits.vtp", "spheres.vtp", "meshes.vtp",
-                        "camera.vtp", "lights.vtp"}) {
+  EXPECT_NE(r.output.find("meshes.vtp: 556 cells"), std::string::npos) << r.output;
+  for (const char* f :
+       {"rays.vtp", "hits.vtp", "spheres.vtp", "meshes.vtp", "camera.vtp", "lights.vtp"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }
 }
 
-} // namespace
-} // namespace raystep
+}  // namespace
+}  // namespace raystep
