@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Runs the benchmarks (bench/README.md):
-#   bench/run.sh                 all three
+#   bench/run.sh                 all four
 #   bench/run.sh throughput      nearest-hit queries per second, BVH build speed and memory
 #   bench/run.sh render          the showcase against POV-Ray, and 2 threads against 1
 #   bench/run.sh experiments     the three experiments of coursework §9, with plots
+#   bench/run.sh tree-open       a 64x64 ray tree as JSON and CBOR, opened by the inspector
 #   bench/run.sh --refresh-lessons [experiments|all]
 #                                also copies the three plots into lessons/07-hierarchies/
 # Each writes CSV files under bench/results/, prints a short summary and records its figures
@@ -22,8 +23,8 @@ what=all
 for arg in "$@"; do
   case "$arg" in
     --refresh-lessons) refresh_lessons=1 ;;
-    all | throughput | render | experiments) what=$arg ;;
-    *) echo "usage: bench/run.sh [--refresh-lessons] [throughput|render|experiments]" >&2; exit 2 ;;
+    all | throughput | render | experiments | tree-open) what=$arg ;;
+    *) echo "usage: bench/run.sh [--refresh-lessons] [throughput|render|experiments|tree-open]" >&2; exit 2 ;;
   esac
 done
 if [ "$refresh_lessons" = 1 ] && [ "$what" != all ] && [ "$what" != experiments ]; then
@@ -41,7 +42,9 @@ if [ ! -f "$build/build.ninja" ]; then
     echo "bench/run.sh: $build is not a configured build folder" >&2; exit 1
   fi
 fi
-cmake --build "$build" --target raystep raystep-bench raystep-pov-export >/dev/null
+targets=(raystep raystep-bench raystep-pov-export)
+if [ "$what" = all ] || [ "$what" = tree-open ]; then targets+=(raystep-inspect); fi
+cmake --build "$build" --target "${targets[@]}" >/dev/null
 bench="$build/bin/raystep-bench"
 quick=()
 if [ "${RAYSTEP_BENCH_QUICK:-0}" = 1 ]; then quick=(--quick); fi
@@ -72,5 +75,8 @@ if [ "$what" = all ] || [ "$what" = experiments ]; then
   else
     echo "  gnuplot is not installed: no plots (apt-get install gnuplot-nox)"
   fi
+fi
+if [ "$what" = all ] || [ "$what" = tree-open ]; then
+  RAYSTEP_BUILD="$build" bench/tree_open.sh "${quick[@]}"
 fi
 echo "bench/run.sh: done in $(( $(date +%s) - start )) s; figures in $results/summary.json"
