@@ -102,7 +102,7 @@ int run_app(int argc, char** argv, const std::string& name, const std::string& d
   std::string command_line = name;
   for (const auto& w : words) command_line += " " + w;
   runners["render"] = add_render_command(app, name, words, extension.rendering);
-  runners["trace"] = add_trace_command(app, command_line);
+  runners["trace"] = add_trace_command(app, command_line, extension.tracing);
   if (extension.extend) extension.extend(app, runners);
   try {
     app.parse(argc, argv);

@@ -16,6 +16,7 @@ struct AppExtension {
   std::function<void(CLI::App& app, std::map<std::string, std::function<int()>>& runners)> extend;
   std::function<void()> before_run;
   ImageRendering rendering;  // how `render` makes its image (raystep-mpi shares it out)
+  PixelTracing tracing;      // how `trace` traces its pixels (the same)
 };
 
 int run_app(int argc, char** argv, const std::string& name, const std::string& description,

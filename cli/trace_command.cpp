@@ -28,6 +28,7 @@ struct TraceArgs {
   std::string output;
   std::string sphere_tree = name_in(kSphereTreeContentNames, SphereTreeContent::tested);
   std::string command_line;
+  PixelTracing tracing;
 };
 
 std::pair<int64_t, int64_t> parse_pixel(const std::string& text) {
@@ -86,7 +87,7 @@ int run_trace(const TraceArgs& a) {
   SceneDescription description = load_and_move(a.common);
   // Every check before the scene is built (meshes imported) and anything traced.
   const std::vector<std::pair<int, int>> pixels = chosen_pixels(a, description.camera);
-  check_output_target("-o", a.output, input_files(description));
+  if (a.tracing.writes_output) check_output_target("-o", a.output, input_files(description));
   std::vector<std::string> warnings;
   const Scene scene = build_scene(description, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -94,6 +95,10 @@ int run_trace(const TraceArgs& a) {
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
   const Tracer tracer(scene, *accel, options, textures);
+  if (!a.tracing.writes_output) {  // a helper rank: rank 0 writes the tree
+    a.tracing.trace(tracer, options, pixels, {});
+    return 0;
+  }
   // The scene as seen from the tree's folder, so that the inspector finds it from anywhere.
   TraceHeader header{scene_path_for_tree(a.common.scene_path, a.output), options, accel->name(),
                      a.command_line, *value_in(kSphereTreeContentNames, a.sphere_tree)};
@@ -102,12 +107,21 @@ int run_trace(const TraceArgs& a) {
   std::pair<int, int> current{-1, -1};
   try {
     // Inside the try: a tree too large for memory is freed before the message is made.
-    RayTreeRecorder recorder;
-    for (const auto& [x, y] : pixels) {
-      if (interrupted()) return interrupted_exit();
+    const WritePixel write = [&](int x, int y, const Color& value,
+                                 const std::vector<RayTree>& samples) {
       current = {x, y};
-      const TracedPixel p = trace_pixel(tracer, x, y, options.antialias, recorder, counts);
-      writer.write_pixel(x, y, p.value, p.samples);
+      writer.write_pixel(x, y, value, samples);
+    };
+    if (a.tracing.trace) {
+      a.tracing.trace(tracer, options, pixels, write);  // shared out (raystep-mpi)
+    } else {
+      RayTreeRecorder recorder;
+      for (const auto& [x, y] : pixels) {
+        if (interrupted()) return interrupted_exit();
+        current = {x, y};
+        const TracedPixel p = trace_pixel(tracer, x, y, options.antialias, recorder, counts);
+        write(x, y, p.value, p.samples);
+      }
     }
   } catch (const std::bad_alloc&) {
     throw InputError(a.output, "", "a ray tree that fits in memory",
@@ -133,9 +147,11 @@ int run_trace(const TraceArgs& a) {
 
 }  // namespace
 
-std::function<int()> add_trace_command(CLI::App& app, const std::string& command_line) {
+std::function<int()> add_trace_command(CLI::App& app, const std::string& command_line,
+                                       const PixelTracing& tracing) {
   auto args = std::make_shared<TraceArgs>();
   args->command_line = command_line;
+  args->tracing = tracing;
   CLI::App* cmd =
       app.add_subcommand("trace", "Record the ray tree of chosen pixels as JSON or CBOR");
   add_common_options(*cmd, args->common);

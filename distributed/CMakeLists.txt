@@ -9,7 +9,7 @@ if(RAYSTEP_BUILD_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 if(RAYSTEP_BUILD_MPI AND MPI_CXX_FOUND)
-  add_executable(raystep-mpi main.cpp mpi_world.cpp work_sharing.cpp tile_sharing.cpp start_agreement.cpp
+  add_executable(raystep-mpi main.cpp mpi_world.cpp work_sharing.cpp tile_sharing.cpp pixel_sharing.cpp start_agreement.cpp
                              helper_output.cpp)
   target_link_libraries(raystep-mpi PRIVATE raystep_distributed raystep_cli MPI::MPI_CXX)
 elseif(RAYSTEP_BUILD_MPI)

@@ -15,6 +15,7 @@
 #include "core/temp_file.hpp"
 #include "helper_output.hpp"
 #include "mpi_world.hpp"
+#include "pixel_sharing.hpp"
 #include "start_agreement.hpp"
 #include "tile_sharing.hpp"
 
@@ -78,12 +79,14 @@ std::function<int()> guarded(std::function<int()> run, StartAgreement& agreement
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  const double started = MPI_Wtime();
   const World world = World::of(MPI_COMM_WORLD);
   int code = 0;
   {
     HelperOutput output(!world.is_root());
     StartAgreement agreement(world);
     SharingOptions sharing;
+    int tile_side = kTileSide;
     sharing.abort_rank = abort_rank_from_environment();
 
     // Both commands: check what only raystep-mpi rejects, agree that every rank is ready,
@@ -95,7 +98,10 @@ int main(int argc, char** argv) {
                          "per core)",
                          std::to_string(options.threads));
       }
-      if (!agreement.settled()) agreement.ready();  // once: before the first frame
+      if (!agreement.settled()) {  // once: before the first frame
+        sharing.setup_seconds = MPI_Wtime() - started;
+        agreement.ready();
+      }
       return work();
     };
     cli::AppExtension extension;
@@ -104,10 +110,29 @@ int main(int argc, char** argv) {
                                      const RenderOptions& options, const TextureSampler& textures,
                                      RenderStats& stats, const RenderControl& control) {
       return shared(options, [&] {
-        return render_shared(world, scene, accel, options, textures, stats, control, sharing);
+        return render_shared(world, scene, accel, options, textures, stats, control, sharing,
+                             tile_side);
       });
     };
-    extension.extend = [&](CLI::App&, std::map<std::string, std::function<int()>>& runners) {
+    extension.tracing.writes_output = world.is_root();
+    extension.tracing.trace = [&](const Tracer& tracer, const RenderOptions& options,
+                                  const std::vector<std::pair<int, int>>& pixels,
+                                  const cli::WritePixel& write) {
+      shared(options, [&] {
+        trace_shared(world, tracer, pixels, options.antialias, write, sharing);
+        return 0;
+      });
+    };
+    extension.extend = [&](CLI::App& app, std::map<std::string, std::function<int()>>& runners) {
+      for (const char* command : {"render", "trace"}) {
+        app.get_subcommand(command)->add_flag(
+            "--sharing-report", sharing.report,
+            "After the work, print what each rank did: units, busy time, setup time, bytes sent");
+      }
+      app.get_subcommand("render")
+          ->add_option("--tile-size", tile_side, "Side of the tiles handed out, in pixels")
+          ->check(CLI::Range(1, 4096))
+          ->capture_default_str();
       for (auto& [name, run] : runners) run = guarded(run, agreement, world);
     };
     code = cli::run_app(

@@ -11,7 +11,7 @@
 
 namespace raystep::distributed {
 
-constexpr int kTileSide = 16;  // as render_image's tiles
+constexpr int kTileSide = 16;  // as render_image's tiles; --tile-size
 
 // Called on every rank once the scene is built. Rank 0 returns the image and fills `stats`
 // (rays of all ranks; its own time); the other ranks return none.

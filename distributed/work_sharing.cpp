@@ -1,8 +1,11 @@
 #include "work_sharing.hpp"
 
+#include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 
 namespace raystep::distributed {
@@ -59,21 +62,78 @@ class Dispatcher {
   int helpers_asking_;
 };
 
-void hand_out(const World& world, int count, const DoUnit& do_unit, const TakeResult& take) {
+// What one rank did, for --sharing-report.
+// busy_seconds is wall time doing units; cpu_seconds the CPU time this thread spent on them,
+// which a loaded machine (other programs on the same cores) does not inflate.
+struct RankWork {
+  double units = 0, busy_seconds = 0, cpu_seconds = 0, bytes_sent = 0, setup_seconds = 0;
+};
+constexpr int kRankWorkFields = 5;
+
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Gathers every rank's RankWork at rank 0 (a collective: every rank calls it) and prints them.
+void report(const World& world, const RankWork& mine, double seconds, bool print) {
+  std::vector<RankWork> all(world.size);
+  MPI_Gather(&mine, kRankWorkFields, MPI_DOUBLE, all.data(), kRankWorkFields, MPI_DOUBLE, 0,
+             MPI_COMM_WORLD);
+  if (!world.is_root() || !print) return;
+  double units = 0, bytes = 0;
+  for (const auto& w : all) units += w.units, bytes += w.bytes_sent;
+  std::fprintf(stderr, "sharing: %g units in %.3f s over %d rank(s)\n", units, seconds, world.size);
+  for (int r = 0; r < world.size; ++r) {
+    const RankWork& w = all[r];
+    std::fprintf(stderr,
+                 "  rank %d: %g units, busy %.3f s (%.3f ms a unit; CPU %.3f ms a unit), setup "
+                 "%.3f s, %.0f bytes sent\n",
+                 r, w.units, w.busy_seconds, w.units > 0 ? 1e3 * w.busy_seconds / w.units : 0.0,
+                 w.units > 0 ? 1e3 * w.cpu_seconds / w.units : 0.0, w.setup_seconds, w.bytes_sent);
+  }
+  const double helper_units = units - all[0].units;
+  std::fprintf(stderr, "  rank 0 received %.0f bytes, %.0f bytes a unit\n", bytes,
+               helper_units > 0 ? bytes / helper_units : 0.0);
+}
+
+void hand_out(const World& world, int count, const DoUnit& do_unit, const TakeResult& take,
+              RankWork& work) {
   Dispatcher d(world, count, take);
-  const std::function<void()> answer = [&] { d.answer_waiting(); };
+  // Inside do_unit, answering the others: not this rank's own work.
+  double answering = 0, answering_cpu = 0;
+  const std::function<void()> answer = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu = thread_cpu_seconds();
+    d.answer_waiting();
+    answering += seconds_since(start);
+    answering_cpu += thread_cpu_seconds() - cpu;
+  };
   while (d.units_left() || d.helpers_asking()) {
     const bool answered = d.answer_waiting();
     if (d.units_left()) {
       const int index = d.take_unit();
-      take(index, do_unit(index, answer));
+      const auto start = std::chrono::steady_clock::now();
+      const double cpu = thread_cpu_seconds();
+      answering = answering_cpu = 0;
+      std::vector<unsigned char> result = do_unit(index, answer);
+      work.busy_seconds += seconds_since(start) - answering;
+      work.cpu_seconds += thread_cpu_seconds() - cpu - answering_cpu;
+      ++work.units;
+      take(index, result);
     } else if (!answered) {
       wait_for_message(MPI_ANY_SOURCE, kTagRequest);  // nothing left to do: the last results
     }
   }
 }
 
-void help(const World& world, const DoUnit& do_unit, const SharingOptions& options) {
+void help(const World& world, const DoUnit& do_unit, const SharingOptions& options,
+          RankWork& work) {
   const bool dies = world.rank == options.abort_rank;
   const std::function<void()> nothing = [] {};
   std::vector<unsigned char> request;  // empty: the first
@@ -81,9 +141,15 @@ void help(const World& world, const DoUnit& do_unit, const SharingOptions& optio
     send_bytes(request, 0, kTagRequest);
     const int index = receive_int(0, kTagWork);
     if (index < 0) break;
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu = thread_cpu_seconds();
     const std::vector<unsigned char> result = do_unit(index, nothing);
+    work.busy_seconds += seconds_since(start);
+    work.cpu_seconds += thread_cpu_seconds() - cpu;
+    ++work.units;
     if (dies) std::abort();
     request = request_with(index, result);
+    work.bytes_sent += static_cast<double>(request.size());
   }
   if (dies) std::abort();
 }
@@ -92,12 +158,16 @@ void help(const World& world, const DoUnit& do_unit, const SharingOptions& optio
 
 void share_work(const World& world, int count, const DoUnit& do_unit, const TakeResult& take,
                 const SharingOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  RankWork work;
+  work.setup_seconds = options.setup_seconds;
   if (world.is_root()) {
-    hand_out(world, count, do_unit, take);
+    hand_out(world, count, do_unit, take, work);
   } else {
-    help(world, do_unit, options);
+    help(world, do_unit, options, work);
   }
   barrier();
+  report(world, work, seconds_since(start), options.report);
 }
 
 }  // namespace raystep::distributed

@@ -23,6 +23,9 @@ struct SharingOptions {
   // it (or on its "no more work" if it got none). -1: none. From the environment variable
   // RAYSTEP_MPI_TEST_ABORT_RANK.
   int abort_rank = -1;
+  // --sharing-report: rank 0 prints, after the work, what each rank did (docs/distributed.md).
+  bool report = false;
+  double setup_seconds = 0;  // this rank's, from its start to the agreement (for the report)
 };
 
 // Every rank calls it. Returns on every rank only once all have finished, so that a rank that

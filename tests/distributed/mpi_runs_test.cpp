@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "core/image.hpp"
@@ -102,6 +103,27 @@ TEST(MpiRender, FramesAreThoseOfOneProcess) {
     ASSERT_GT(a.size(), 500u) << k;
     EXPECT_TRUE(a == b) << k;
   }
+}
+
+TEST(MpiTrace, RegionTreeIsThatOfOneProcess) {
+  SKIP_WITHOUT_MPI();
+  const std::string dir = test::output_dir("mpi-trace-region");
+  // The sphere tree, so that the spheres each ray tested travel between the ranks too.
+  const std::string args = " trace " + shell_quote(test::source_path("scenes/showcase.json")) +
+                           " --width 160 --height 120 --aa --accel spheres"
+                           " --region 60,40,71,47 -o ";
+  const auto one = test::run_command(raystep() + args + shell_quote(dir + "/one.json"));
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto three = test::run_command(mpirun3() + args + shell_quote(dir + "/three.json"));
+  ASSERT_EQ(three.exit_code, 0) << three.output;
+  auto a = nlohmann::json::parse(read_all(dir + "/one.json"));
+  auto b = nlohmann::json::parse(read_all(dir + "/three.json"));
+  // The command that made each file differs (raystep, raystep-mpi, -o); nothing else may.
+  a.erase("command");
+  b.erase("command");
+  ASSERT_EQ(a["pixels"].size(), 96u);
+  ASSERT_GT(a["spheres"].size(), 0u);
+  EXPECT_TRUE(a == b) << "the ray trees differ";
 }
 
 TEST(MpiFailure, ARankThatDiesFailsTheRunWithNoImage) {
