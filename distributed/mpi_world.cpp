@@ -10,12 +10,20 @@
 namespace raystep::distributed {
 
 namespace {
-// Between two polls. Short against a tile (a millisecond or more), long enough that an idle
-// rank leaves its core to a working one on an oversubscribed machine.
-void pause_briefly() {
-  const timespec pause{0, 100'000};  // 0.1 ms
-  ::nanosleep(&pause, nullptr);
-}
+// Between two polls of a wait: the first polls follow each other at once (an answer often
+// comes within microseconds), then each waits 0.1 ms, short against a tile (a millisecond or
+// more) and long enough that an idle rank leaves its core to a working one.
+class Pause {
+ public:
+  void operator()() {
+    if (++polls_ <= 200) return;
+    const timespec pause{0, 100'000};
+    ::nanosleep(&pause, nullptr);
+  }
+
+ private:
+  int polls_ = 0;
+};
 
 // Rank 0 says so; the others, stopped by the same signal, need not say it again.
 void check_interrupt() {
@@ -41,12 +49,13 @@ void abandon_job(int code, const char* message) {
 }
 
 void wait_for(MPI_Request& request) {
+  Pause pause;
   for (;;) {
     int done = 0;
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
     if (done) return;
     check_interrupt();
-    pause_briefly();
+    pause();
   }
 }
 
@@ -57,17 +66,19 @@ bool message_waiting(int source, int tag, MPI_Status& status) {
 }
 
 void wait_for_message(int source, int tag) {
+  Pause pause;
   MPI_Status status;
   while (!message_waiting(source, tag, status)) {
     check_interrupt();
-    pause_briefly();
+    pause();
   }
 }
 
 std::vector<unsigned char> receive_bytes(int source, int tag, MPI_Status& status) {
+  Pause pause;
   while (!message_waiting(source, tag, status)) {
     check_interrupt();
-    pause_briefly();
+    pause();
   }
   int count = 0;
   MPI_Get_count(&status, MPI_BYTE, &count);

@@ -12,6 +12,11 @@ namespace raystep::distributed {
 
 namespace {
 
+// Requests each helper keeps open: while it works on one unit, the next is already on its
+// way, so that it never waits for rank 0 to answer (rank 0 answers between rows of its own
+// tiles, and a loaded node can be slow to wake a waiting rank).
+constexpr int kUnitsInFlight = 2;
+
 // A request carries the result of the rank's last unit: its index (4 bytes), then its bytes.
 // The first request of a rank is empty.
 std::vector<unsigned char> request_with(int index, const std::vector<unsigned char>& result) {
@@ -25,11 +30,11 @@ std::vector<unsigned char> request_with(int index, const std::vector<unsigned ch
 class Dispatcher {
  public:
   Dispatcher(const World& world, int count, const TakeResult& take)
-      : count_(count), take_(take), helpers_asking_(world.size - 1) {}
+      : count_(count), take_(take), requests_open_((world.size - 1) * kUnitsInFlight) {}
 
   bool units_left() const { return next_ < count_; }
   int take_unit() { return next_++; }
-  bool helpers_asking() const { return helpers_asking_ > 0; }
+  bool helpers_asking() const { return requests_open_ > 0; }
 
   // Answers every request waiting now: takes its result, sends the next unit or "no more
   // work" (-1). Returns whether there was any.
@@ -49,7 +54,7 @@ class Dispatcher {
         take_(index, std::vector<unsigned char>(bytes.begin() + sizeof index, bytes.end()));
       }
       const int next = units_left() ? take_unit() : -1;
-      if (next < 0) --helpers_asking_;
+      if (next < 0) --requests_open_;  // that request is closed: the rank stops asking
       send_int(next, status.MPI_SOURCE, kTagWork);
     }
     return any;
@@ -59,7 +64,7 @@ class Dispatcher {
   int count_;
   const TakeResult& take_;
   int next_ = 0;
-  int helpers_asking_;
+  int requests_open_;  // requests that will still come, each to be answered -1 in the end
 };
 
 // What one rank did, for --sharing-report.
@@ -136,11 +141,17 @@ void help(const World& world, const DoUnit& do_unit, const SharingOptions& optio
           RankWork& work) {
   const bool dies = world.rank == options.abort_rank;
   const std::function<void()> nothing = [] {};
-  std::vector<unsigned char> request;  // empty: the first
-  for (;;) {
-    send_bytes(request, 0, kTagRequest);
+  // The first requests are empty; each later one carries the result of a unit. Rank 0 answers
+  // a rank's requests in the order they were sent (MPI keeps the order between two ranks),
+  // and once it answers "no more work" it answers so to all that rank's open requests.
+  const std::vector<unsigned char> first;
+  for (int i = 0; i < kUnitsInFlight; ++i) send_bytes(first, 0, kTagRequest);
+  for (int closed = 0; closed < kUnitsInFlight;) {
     const int index = receive_int(0, kTagWork);
-    if (index < 0) break;
+    if (index < 0) {
+      ++closed;
+      continue;
+    }
     const auto start = std::chrono::steady_clock::now();
     const double cpu = thread_cpu_seconds();
     const std::vector<unsigned char> result = do_unit(index, nothing);
@@ -148,8 +159,9 @@ void help(const World& world, const DoUnit& do_unit, const SharingOptions& optio
     work.cpu_seconds += thread_cpu_seconds() - cpu;
     ++work.units;
     if (dies) std::abort();
-    request = request_with(index, result);
+    const std::vector<unsigned char> request = request_with(index, result);
     work.bytes_sent += static_cast<double>(request.size());
+    send_bytes(request, 0, kTagRequest);
   }
   if (dies) std::abort();
 }

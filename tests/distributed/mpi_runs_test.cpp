@@ -72,36 +72,22 @@ TEST(MpiRender, ShowcaseFloatsAreThoseOfOneProcess) {
   EXPECT_GT(sum, 100.0f);
 }
 
-TEST(MpiRender, LessonSceneBytesAreThoseOfOneProcess) {
+TEST(MpiRender, LessonSceneFramesAreThoseOfOneProcess) {
   SKIP_WITHOUT_MPI();
-  const std::string dir = test::output_dir("mpi-render-lesson");
-  // The sphere tree of lesson 7, at a size whose tiles do not fit the image evenly.
-  const std::string args = " render " +
-                           shell_quote(test::source_path("lessons/07-hierarchies/scene.json")) +
-                           " --stage hierarchies --width 150 --height 100 -q -o ";
-  const auto one = test::run_command(raystep() + args + shell_quote(dir + "/one.png"));
-  ASSERT_EQ(one.exit_code, 0) << one.output;
-  const auto three = test::run_command(mpirun3() + args + shell_quote(dir + "/three.png"));
-  ASSERT_EQ(three.exit_code, 0) << three.output;
-  const std::string a = read_all(dir + "/one.png"), b = read_all(dir + "/three.png");
-  ASSERT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == b) << "the PNGs differ";
-}
-
-TEST(MpiRender, FramesAreThoseOfOneProcess) {
-  SKIP_WITHOUT_MPI();
-  const std::string dir = test::output_dir("mpi-render-frames");
-  const std::string args = " render " +
-                           shell_quote(test::source_path("lessons/06-shadows/scene.json")) +
-                           " --width 80 --height 60 --turn-right 4 --frames 2 -q -o ";
+  const std::string dir = test::output_dir("mpi-render-lesson-frames");
+  // The sphere tree of lesson 7, at a size whose tiles do not fit the image evenly, as a
+  // sequence of two frames (the scene built again for the second on every rank).
+  const std::string args =
+      " render " + shell_quote(test::source_path("lessons/07-hierarchies/scene.json")) +
+      " --stage hierarchies --width 150 --height 100 --turn-right 3 --frames 2 -q -o ";
   const auto one = test::run_command(raystep() + args + shell_quote(dir + "/one.png"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
   const auto three = test::run_command(mpirun3() + args + shell_quote(dir + "/three.png"));
   ASSERT_EQ(three.exit_code, 0) << three.output;
   for (const char* k : {"_0001.png", "_0002.png"}) {
     const std::string a = read_all(dir + "/one" + k), b = read_all(dir + "/three" + k);
-    ASSERT_GT(a.size(), 500u) << k;
-    EXPECT_TRUE(a == b) << k;
+    ASSERT_GT(a.size(), 1000u) << k;
+    EXPECT_TRUE(a == b) << "the PNGs " << k << " differ";
   }
 }
 
