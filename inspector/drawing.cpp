@@ -58,15 +58,22 @@ const LightRecord* light_of_feeler(const Sample& s, const RayNode& feeler) {
   return nullptr;
 }
 
-std::string f3(const Vec3& v) {
-  char b[96];
-  std::snprintf(b, sizeof b, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
-  return b;
-}
+// printf writes a tiny negative number as "-0.000": the sign of a value too small to show says
+// nothing, so a number that prints as zero is printed without it ("% .3f" keeps its column).
 std::string f(double x, const char* format = "%.4g") {
   char b[48];
   std::snprintf(b, sizeof b, format, x);
-  return b;
+  std::string s = b;
+  if (s.size() > 1 && s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) {
+    if (format[1] == ' ')
+      s[0] = ' ';
+    else
+      s.erase(0, 1);
+  }
+  return s;
+}
+std::string f3(const Vec3& v) {
+  return "(" + f(v.x, "%.3f") + ", " + f(v.y, "%.3f") + ", " + f(v.z, "%.3f") + ")";
 }
 
 std::string object_name(const TreeFile& t, uint32_t object) {

@@ -58,6 +58,9 @@ struct Args {
   bool print_panel = false;
   std::string compare;
   std::string compare_label = "yours";
+  std::string focus;
+  double zoom = 1.0;
+  std::vector<std::string> hide;
   std::string label = "the engine's";
 };
 
@@ -102,6 +105,24 @@ CLI::Validator finite_range(double min, double max) {
         return inside ? "" : "expected a number " + range + ", found " + input;
       },
       "NUMBER " + range);
+}
+
+// --select and --focus: a ray of the shown pixel, "ID" or "SAMPLE:ID" (with --aa).
+NodeRef ray_of(const std::string& option, const std::string& text, const PixelTree& p) {
+  int64_t sample = 0, id = 0;
+  if (text.find(':') == std::string::npos) {
+    const auto only = parse_whole_number(text);
+    if (!only)
+      throw InputError("command line", option, "a ray id, or SAMPLE:ID", "\"" + text + "\"");
+    id = *only;
+  } else {
+    std::tie(sample, id) = parse_pair(option, text, ':', "a ray id, or SAMPLE:ID");
+  }
+  if (sample < 0 || sample >= static_cast<int64_t>(p.samples.size()) || id < 0 ||
+      id >= static_cast<int64_t>(p.samples[sample].rays.size())) {
+    throw InputError("command line", option, "a ray of the pixel's tree", "\"" + text + "\"");
+  }
+  return NodeRef{static_cast<int>(sample), static_cast<int>(id)};
 }
 
 int run(const Args& a) {
@@ -182,25 +203,10 @@ int run(const Args& a) {
     o.compare = &*comparison;
   }
 
-  if (!a.select.empty()) {
-    const PixelTree& p = tree.pixels[pixel_index];
-    int64_t sample = 0, id = 0;
-    if (a.select.find(':') == std::string::npos) {
-      const auto only = parse_whole_number(a.select);
-      if (!only)
-        throw InputError("command line", "--select", "a ray id, or SAMPLE:ID",
-                         "\"" + a.select + "\"");
-      id = *only;
-    } else {
-      std::tie(sample, id) = parse_pair("--select", a.select, ':', "a ray id, or SAMPLE:ID");
-    }
-    if (sample < 0 || sample >= static_cast<int64_t>(p.samples.size()) || id < 0 ||
-        id >= static_cast<int64_t>(p.samples[sample].rays.size())) {
-      throw InputError("command line", "--select", "a ray of the pixel's tree",
-                       "\"" + a.select + "\"");
-    }
-    o.select = NodeRef{static_cast<int>(sample), static_cast<int>(id)};
-  }
+  if (!a.select.empty()) o.select = ray_of("--select", a.select, tree.pixels[pixel_index]);
+  if (!a.focus.empty()) o.focus = ray_of("--focus", a.focus, tree.pixels[pixel_index]);
+  o.zoom = a.zoom;
+  for (const auto& name : a.hide) o.hide[static_cast<int>(*value_in(kOverlayNames, name))] = true;
 
   if (!a.export_vtp.empty()) {
     const VtpExport e = export_vtp(a.export_vtp, tree, scene);  // every pixel, not only the shown
@@ -291,6 +297,15 @@ int main(int argc, char** argv) {
   app.add_option("--kind", a.kind, "Show only rays of this kind")
       ->check(cli::one_of(kind_choices()))
       ->capture_default_str();
+  app.add_option("--focus", a.focus,
+                 "Fit the view to this ray and its subtree: ID, or SAMPLE:ID with --aa (key f)");
+  app.add_option("--zoom", a.zoom, "After the fit, this many times closer (keys z and Z)")
+      ->check(finite_range(0.05, 100.0))
+      ->capture_default_str();
+  app.add_option("--hide", a.hide,
+                 "Hide these overlays: panel, status, legend, image (keys t u 8 9)")
+      ->delimiter(',')
+      ->check(cli::one_of(names_in(kOverlayNames)));
   app.add_option("--compare", a.compare,
                  "A second ray tree of the same pixel (yours), drawn over the first, dashed");
   app.add_option("--compare-label", a.compare_label, "What the legend calls the second tree")

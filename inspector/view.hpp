@@ -3,6 +3,7 @@
 // rendered image beside them, a panel with the selected ray's recorded fields, and the keys of
 // docs/inspector.md. The same window renders off screen for --screenshot, and answers
 // programmatic clicks (--click-at) for tests. VTK stays inside the view's files (view_impl.hpp).
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,19 @@ inline constexpr NameTable<SphereMode, 3> kSphereModeNames = {{
     {SphereMode::none, "none"},
 }};
 
+// The overlays over the view, each in a corner of the window; keys move and hide them, and the
+// fit keeps the drawing out of them.
+enum class Overlay { panel, status, legend, image };
+constexpr int kOverlayCount = 4;
+inline constexpr NameTable<Overlay, kOverlayCount> kOverlayNames = {{
+    {Overlay::panel, "panel"},
+    {Overlay::status, "status"},
+    {Overlay::legend, "legend"},
+    {Overlay::image, "image"},
+}};
+// Clockwise, the order a key moves an overlay in.
+enum class Corner { top_left, top_right, bottom_right, bottom_left };
+
 struct ViewOptions {
   ViewPreset view = ViewPreset::fit;
   double opacity = 0.3;  // of the meshes
@@ -41,6 +55,10 @@ struct ViewOptions {
   Filter filter;
   std::optional<NodeRef> select;
   bool show_image = true;
+  std::array<bool, kOverlayCount> hide{};  // --hide, by Overlay
+  // --focus: the view is fitted to this ray and its subtree instead of the whole tree.
+  std::optional<NodeRef> focus;
+  double zoom = 1.0;  // --zoom: after the fit, this much closer
   // --compare: a second tree of the shown pixel, drawn over the first (compare_layer.hpp). It
   // must outlive the window.
   const Comparison* compare = nullptr;

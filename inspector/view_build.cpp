@@ -139,6 +139,11 @@ InspectorWindow::Impl::Impl(TreeFile& t, Scene& s, PixelTracer& p, const Image& 
   shown.fill(true);
   shown[kImage] = o.show_image && image.width() > 0;
   if (tree.spheres.empty()) shown[kSpheres] = false;
+  panel_on = !o.hide[static_cast<int>(Overlay::panel)];
+  status_on = !o.hide[static_cast<int>(Overlay::status)];
+  if (o.hide[static_cast<int>(Overlay::legend)]) shown[kLegend] = false;
+  if (o.hide[static_cast<int>(Overlay::image)]) shown[kImage] = false;
+  focus = o.focus;
   Vec3 lo(1e300), hi(-1e300);
   for (const Vertex& v : scene.vertices) {
     lo = glm::min(lo, v.position);
@@ -395,35 +400,6 @@ void InspectorWindow::Impl::build_lights() {
 }
 
 void InspectorWindow::Impl::build_legend() {
-  struct Entry {
-    vtkSmartPointer<vtkPolyData> symbol;
-    std::string label;
-    Color color;
-  };
-  std::vector<Entry> entries = {
-      {line_symbol(), "primary ray", palette::style(Style::primary)},
-      {line_symbol(), "reflected ray", palette::style(Style::reflected)},
-      {line_symbol(), "refracted ray", palette::style(Style::refracted)},
-      {line_symbol(), "shadow feeler, reaches light", palette::style(Style::shadow)},
-      {line_symbol(), "shadow feeler, to its blocker", palette::style(Style::blocked)},
-      {disc_symbol(true), "hit point", palette::kHit},
-      {arrow_symbol(), "shading normal", palette::kNormal},
-  };
-  if (overlay) {
-    const auto more = overlay->legend_entries();
-    entries.insert(entries.begin(), more.size(), Entry{});
-    for (size_t i = 0; i < more.size(); ++i)
-      entries[i] = {more[i].symbol, more[i].label, more[i].color};
-  }
-  if (!tree.spheres.empty()) {
-    entries.push_back({disc_symbol(false), "sphere tested: hit", palette::kSphereHit});
-    entries.push_back({disc_symbol(false), "sphere tested: missed", palette::kSphereMiss});
-  }
-  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
-  for (size_t i = 0; i < entries.size(); ++i) {
-    double c[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
-    legend->SetEntry(static_cast<int>(i), entries[i].symbol, entries[i].label.c_str(), c);
-  }
   legend->UseBackgroundOn();
   legend->SetBackgroundColor(0.0, 0.0, 0.0);
   legend->SetBackgroundOpacity(0.55);
@@ -434,6 +410,48 @@ void InspectorWindow::Impl::build_legend() {
   legend->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
   legend->PickableOff();
   main->AddViewProp(legend);
+}
+
+// Only what this pixel's tree has: a legend of kinds the drawing lacks would only cover it.
+void InspectorWindow::Impl::update_legend() {
+  struct Entry {
+    vtkSmartPointer<vtkPolyData> symbol;
+    std::string label;
+    Color color;
+  };
+  std::vector<Entry> entries;
+  if (overlay && comparing_this_pixel()) {
+    for (const auto& e : overlay->legend_entries()) entries.push_back({e.symbol, e.label, e.color});
+  }
+  const auto has_style = [&](Style s) {
+    return std::any_of(full_drawing.segments.begin(), full_drawing.segments.end(),
+                       [s](const Segment& seg) { return seg.style == s; });
+  };
+  const std::pair<Style, const char*> rays_of[] = {
+      {Style::primary, "primary ray"},
+      {Style::reflected, "reflected ray"},
+      {Style::refracted, "refracted ray"},
+      {Style::shadow, "shadow feeler, reaches light"},
+      {Style::blocked, "shadow feeler, to its blocker"},
+  };
+  for (const auto& [style, label] : rays_of) {
+    if (has_style(style)) entries.push_back({line_symbol(), label, palette::style(style)});
+  }
+  if (!full_drawing.hits.empty()) {
+    entries.push_back({disc_symbol(true), "hit point", palette::kHit});
+    entries.push_back({arrow_symbol(), "shading normal", palette::kNormal});
+  }
+  if (!tree.spheres.empty() && spheres != SphereMode::none) {
+    entries.push_back({disc_symbol(false), "sphere tested: hit", palette::kSphereHit});
+    entries.push_back({disc_symbol(false), "sphere tested: missed", palette::kSphereMiss});
+  }
+  legend_labels.clear();
+  legend->SetNumberOfEntries(static_cast<int>(entries.size()));
+  for (size_t i = 0; i < entries.size(); ++i) {
+    double c[3] = {entries[i].color.r, entries[i].color.g, entries[i].color.b};
+    legend->SetEntry(static_cast<int>(i), entries[i].symbol, entries[i].label.c_str(), c);
+    legend_labels.push_back(entries[i].label);
+  }
 }
 
 void InspectorWindow::Impl::build_texts() {

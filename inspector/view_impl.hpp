@@ -3,7 +3,9 @@
 // window's state; its functions are defined by idea, one file each:
 //   view_build.cpp   the actors, made once: meshes, rays, camera, lights, legend, texts, image
 //   view_layers.cpp  what changes with the pixel, the selection and the filters; visibility
-//   view_camera.cpp  where the panels sit, the view presets and the fit
+//   view_overlays.cpp  the overlays (panel, status line, legend, image): corners, what they
+//                    cover, and the part of the window they leave free
+//   view_camera.cpp  the view presets and the fit into the free part, --focus and --zoom
 //   view_pick.cpp    world to window pixels, picking, clicks, --print-screen
 //   view_panel.cpp   the panel's and the status line's text
 //   view_keys.cpp    the key table: every key, what it does, and the help made from it
@@ -31,6 +33,7 @@
 
 #include "compare_layer.hpp"
 #include "scene_link.hpp"
+#include "screen_area.hpp"
 #include "view.hpp"
 
 class vtkAlgorithmOutput;
@@ -83,7 +86,13 @@ struct InspectorWindow::Impl {
   ViewPreset view = ViewPreset::fit;
   bool help = false;
   int screenshots = 0;
-  bool show_compare = true;  // key 0
+  bool show_compare = true;                // key 0
+  bool panel_on = true, status_on = true;  // keys t and u, --hide
+  std::array<Corner, kOverlayCount> corner = {Corner::top_left, Corner::top_right,
+                                              Corner::bottom_left, Corner::bottom_right};
+  std::optional<NodeRef> focus;            // --focus, key f
+  std::vector<std::string> legend_labels;  // the legend's entries as shown
+  std::optional<ScreenRect> fitted_area;   // the free part the last fit filled
 
   std::unique_ptr<CompareOverlay> overlay;  // --compare
 
@@ -135,12 +144,39 @@ struct InspectorWindow::Impl {
   void update_marker();
   void apply_visibility();
 
-  // ---- layout and views (view_camera.cpp) --------------------------------------------------
+  // The legend lists the kinds of ray, points and spheres this pixel's tree has.
+  void update_legend();
+
+  // ---- the overlays (view_overlays.cpp) ----------------------------------------------------
   std::array<int, 4> image_rect() const;  // x0, y0, x1, y1 in display pixels (y up)
   void layout();
-  void set_view(ViewPreset preset);
-  void fit_points(double fraction);
   void on_resize() { layout(); }
+  bool overlay_on(Overlay o) const;
+  // What an overlay covers now (window pixels, y down); nullopt when it is hidden or empty.
+  std::optional<ScreenRect> overlay_rect(Overlay o);
+  // The largest part of the window that no overlay shown covers; with `aspect`, the part that
+  // shows a drawing of that width / height largest.
+  ScreenRect free_area(double aspect = 0);
+  void show_overlay(Overlay o, bool on);
+  // To the next corner clockwise; the overlay there takes this one's old corner.
+  void move_overlay(Overlay o);
+
+  // ---- views, the fit, --focus and --zoom (view_camera.cpp) --------------------------------
+  void set_view(ViewPreset preset);
+  // The points the view is fitted to: the rays' ends and the camera; with a focus, the focused
+  // ray's ends and, for every ray below it, its origin and what it hit.
+  std::vector<Vec3> fit_targets() const;
+  // The size of what the focus frames (the diagonal of its box); with no focus, "infinite".
+  double focus_extent() const;
+  // Zooms and shifts the view so that `points` fill the free part of the window, `zoom` times
+  // closer; the shift moves the picture, not the camera (vtkCamera's window centre), so the
+  // perspective stays the preset's.
+  void fit_into_free_area(const std::vector<Vec3>& points, double zoom);
+  // Zooms by `factor` around the free part's centre, keeping the view's direction.
+  void zoom_view(double factor);
+  // The picture's shift in window pixels (x right, y down), as vtkCamera's window centre.
+  std::array<double, 2> picture_shift();
+  void set_picture_shift(const std::array<double, 2>& shift);
 
   // ---- projection and picking (view_pick.cpp) ----------------------------------------------
   std::optional<ScreenPoint> project(const Vec3& p);

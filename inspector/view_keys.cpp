@@ -4,6 +4,7 @@
 #include <vtkProperty.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -132,12 +133,48 @@ const std::vector<KeyBinding>& key_table() {
        [](View& v, const std::string&) {
          v.set_view(static_cast<ViewPreset>((static_cast<int>(v.view) + 1) % 4));
        }},
-      {{"r"}, "r", "fit this view again", [](View& v, const std::string&) { v.set_view(v.view); }},
+      {{"r"},
+       "r",
+       "fit this view again (to the framed ray, if f framed one)",
+       [](View& v, const std::string&) { v.set_view(v.view); }},
+      {{"f"},
+       "f",
+       "frame the selected ray and its subtree (none selected: all)",
+       [](View& v, const std::string&) {
+         v.focus = v.selected;
+         v.rebuild();  // the arrows' size follows what is framed
+         v.set_view(v.view);
+       }},
+      {{"z", "Z"},
+       "z and Z",
+       "zoom in and out around the free part's centre",
+       [](View& v, const std::string& k) { v.zoom_view(k == "z" ? 1.25 : 0.8); }},
+      {{"t", "u"},
+       "t and u",
+       "hide or show the panel (t), the status line (u)",
+       [](View& v, const std::string& k) {
+         const Overlay o = k == "t" ? Overlay::panel : Overlay::status;
+         v.show_overlay(o, !v.overlay_on(o));
+       }},
+      {{"T", "U", "L", "I"},
+       "T U L I",
+       "move the panel (T), the status line (U), the legend (L)\nor the image (I) to the next "
+       "corner",
+       [](View& v, const std::string& k) {
+         v.move_overlay(k == "T"   ? Overlay::panel
+                        : k == "U" ? Overlay::status
+                        : k == "L" ? Overlay::legend
+                                   : Overlay::image);
+       }},
       {{"x"},
        "x",
        "save a screenshot (raystep-inspect-N.png)",
        [](View& v, const std::string&) {
-         const std::string name = "raystep-inspect-" + std::to_string(++v.screenshots) + ".png";
+         // Past the files there are, so that no session overwrites another's.
+         std::string name;
+         do {
+           name = "raystep-inspect-" + std::to_string(++v.screenshots) + ".png";
+         } while (std::filesystem::exists(name));
          v.write_png(name);
          std::cout << "wrote " << name << std::endl;
        }},

@@ -40,10 +40,12 @@ void InspectorWindow::Impl::rebuild() {
   set_input(hits, hits_polydata(drawing, p));
   set_input(blockers, blockers_polydata(drawing));
   normal_glyph->SetInputData(hits_polydata(drawing, p));
-  normal_glyph->SetScaleFactor(
-      std::clamp(0.1 * lengths.miss, 0.004 * scene_size, 0.04 * scene_size));
+  // Arrows sized for the whole tree would fill a close-up: with a focus, for what it frames.
+  const double framed = focus_extent();
+  normal_glyph->SetScaleFactor(std::min(
+      std::clamp(0.1 * lengths.miss, 0.004 * scene_size, 0.04 * scene_size), 0.06 * framed));
   end_glyph->SetInputData(open_ends_polydata(drawing, p));
-  end_glyph->SetScaleFactor(0.035 * lengths.miss);
+  end_glyph->SetScaleFactor(std::min(0.035 * lengths.miss, 0.05 * framed));
 
   // The selection's halo: its segments and hit point.
   Drawing sel;
@@ -65,7 +67,9 @@ void InspectorWindow::Impl::rebuild() {
 
   rebuild_spheres();
   update_marker();
+  update_legend();
   update_texts();
+  layout();  // the legend's height follows its entries
   apply_visibility();
 }
 
@@ -169,7 +173,9 @@ void InspectorWindow::Impl::apply_visibility() {
   for (auto& p : light_props) p->SetVisibility(shown[kLights]);
   for (auto& p : camera_props) p->SetVisibility(shown[kCamera]);
   if (screen_image) screen_image->SetVisibility(shown[kCamera] && view != ViewPreset::camera);
-  legend->SetVisibility(shown[kLegend]);
+  legend->SetVisibility(overlay_on(Overlay::legend));
+  text->SetVisibility(panel_on);
+  status->SetVisibility(status_on);
   if (overlay) overlay->set_visibility(show_compare && shown[kRays], show_compare && shown[kHits]);
   const bool image_on = shown[kImage] && image.width() > 0;
   panel->SetDraw(image_on);

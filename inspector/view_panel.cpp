@@ -52,6 +52,7 @@ void InspectorWindow::Impl::update_texts() {
           : spheres == SphereMode::all  ? "level " + std::to_string(sphere_level) + " of the tree"
                                         : "off";
   }
+  if (focus) st += "\nframed: ray " + std::to_string(focus->id) + " and its subtree (f)";
   st += "\nopacity " + fmt("%.2f", meshes->GetProperty()->GetOpacity(), 0) + "   h: keys";
   status->SetInput(st.c_str());
   help_text->SetVisibility(help);

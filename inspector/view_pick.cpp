@@ -146,6 +146,27 @@ std::string InspectorWindow::Impl::describe_screen() {
     out += line;
   }
   if (overlay && show_compare) out += describe_compare_screen();
+  // The overlays shown, the part of the window they leave free, the eye, the legend's entries.
+  for (const auto& [o, name] : kOverlayNames) {
+    if (const auto r = overlay_rect(o)) {
+      std::snprintf(line, sizeof line, "overlay %s %.2f %.2f %.2f %.2f\n", name, r->x0, r->y0,
+                    r->x1, r->y1);
+      out += line;
+    }
+  }
+  const ScreenRect free = fitted_area ? *fitted_area : free_area();
+  std::snprintf(line, sizeof line, "free %.2f %.2f %.2f %.2f\n", free.x0, free.y0, free.x1,
+                free.y1);
+  out += line;
+  if (shown[kCamera]) {
+    if (const auto eye = project(tree.camera.position)) {
+      std::snprintf(line, sizeof line, "eye %.2f %.2f\n", eye->x, eye->y);
+      out += line;
+    }
+  }
+  if (overlay_on(Overlay::legend)) {
+    for (const std::string& label : legend_labels) out += "legend " + label + "\n";
+  }
   if (shown[kImage] && image.width() > 0) {
     // Where the image's corners are drawn (the panel leaves a thin frame around it).
     const int* size = window->GetSize();

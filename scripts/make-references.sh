@@ -31,6 +31,15 @@ for readme in lessons/*/README.md; do
   echo "$folder/inspector.png"
 done
 
+# The inspector's close-ups (docs/inspector.md; lesson 4 shows the first): --focus frames one ray
+# and its subtree in the part of the window the overlays leave free.
+./build/bin/raystep trace lessons/04-refraction/scene.json --pixel 196,110 --stage refraction -o out/lesson-04-pixel.json >/dev/null 2>&1
+xvfb-run -a ./build/bin/raystep-inspect out/lesson-04-pixel.json --focus 2 --view side --size 960x600 --screenshot docs/images/inspector-closeup-tir.png >/dev/null
+echo "docs/images/inspector-closeup-tir.png"
+./build/bin/raystep trace scenes/showcase.json --pixel 672,360 --stage hierarchies -o out/glass.json >/dev/null 2>&1
+xvfb-run -a ./build/bin/raystep-inspect out/glass.json --focus 2 --spheres none --opacity 0.15 --hide legend --size 960x600 --screenshot docs/images/inspector-closeup-glass.png >/dev/null
+echo "docs/images/inspector-closeup-glass.png"
+
 # The picture of each lesson's classic mistake (section 4): the README's own raystep-student
 # render command, with the picture written into the lesson's folder.
 for readme in lessons/*/README.md; do

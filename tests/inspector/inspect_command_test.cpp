@@ -6,12 +6,14 @@
 // whose tree holds primary, reflected, refracted and shadow rays and feelers blocked by glass.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -195,8 +197,10 @@ TEST(InspectCommand, DefaultScreenshotIsNotBlank) {
 TEST(InspectCommand, ClickAtASegmentsProjectedPositionSelectsItsRay) {
   REQUIRE_DISPLAY();
   const Known& k = known();
-  // The fit view of a large window, where the rays inside the glass ball are far enough apart.
-  const std::string common = sh_quote(k.tree) + " --view fit --size 1400x900 --no-image";
+  // The fit view of a large window, where the rays inside the glass ball are far enough apart
+  // (with the overlays hidden, the fit has the whole window).
+  const std::string common =
+      sh_quote(k.tree) + " --view fit --size 1400x900 --no-image --hide panel,status,legend";
   const auto listing = inspect_run(common + " --print-screen");
   ASSERT_EQ(listing.exit_code, 0) << listing.output;
   const Screen screen = parse_screen(listing.output);
@@ -534,6 +538,282 @@ TEST(InspectCommand, ExportVtpNeedsNoDisplayAndCountsCells) {
        {"rays.vtp", "hits.vtp", "spheres.vtp", "meshes.vtp", "camera.vtp", "lights.vtp"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }
+}
+
+// ---- The overlays, the fit into the part they leave free, --focus, --hide, the x key --------
+
+// What --print-screen says of the overlays: each shown overlay's rectangle, the free part of the
+// window the view was fitted into, the eye and the legend's entries (window pixels, y down).
+struct Rect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  bool contains(double x, double y) const { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }
+  double area() const { return (x1 - x0) * (y1 - y0); }
+};
+struct Overlays {
+  std::map<std::string, Rect> shown;  // panel, status, legend, image
+  Rect free;
+  bool has_eye = false;
+  double eye_x = 0, eye_y = 0;
+  std::vector<std::string> legend;
+};
+
+Overlays parse_overlays(const std::string& output) {
+  Overlays o;
+  std::istringstream in(output);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream l(line);
+    std::string word;
+    l >> word;
+    if (word == "overlay") {
+      std::string name;
+      Rect r;
+      l >> name >> r.x0 >> r.y0 >> r.x1 >> r.y1;
+      o.shown[name] = r;
+    } else if (word == "free") {
+      l >> o.free.x0 >> o.free.y0 >> o.free.x1 >> o.free.y1;
+    } else if (word == "eye") {
+      o.has_eye = true;
+      l >> o.eye_x >> o.eye_y;
+    } else if (word == "legend") {
+      o.legend.push_back(line.substr(7));
+    }
+  }
+  return o;
+}
+
+// Every drawn point: both ends of each segment, and each hit point.
+std::vector<std::pair<double, double>> drawn_points(const Screen& s) {
+  std::vector<std::pair<double, double>> points;
+  for (const auto& seg : s.segments) {
+    points.push_back({seg.x0, seg.y0});
+    points.push_back({seg.x1, seg.y1});
+  }
+  for (const auto& h : s.hits) points.push_back({h.x0, h.y0});
+  return points;
+}
+
+TEST(InspectCommand, TheFitKeepsTheDrawingAndTheEyeOutOfTheOverlays) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  // With a ray selected the panel is at its largest; the image inset is drawn (a preview).
+  for (const std::string& tree : {k.tree, k.lesson_tree}) {
+    const auto r = inspect_run(sh_quote(tree) + " --select 0 --size 960x600 --print-screen");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const Overlays o = parse_overlays(r.output);
+    for (const char* name : {"panel", "status", "legend", "image"})
+      ASSERT_TRUE(o.shown.count(name)) << name << " not shown\n" << r.output;
+    auto points = drawn_points(parse_screen(r.output));
+    ASSERT_GE(points.size(), 4u) << r.output;
+    ASSERT_TRUE(o.has_eye) << r.output;
+    points.push_back({o.eye_x, o.eye_y});
+    for (const auto& [x, y] : points) {
+      EXPECT_TRUE(x >= 0 && x <= 960 && y >= 0 && y <= 600) << tree << ": " << x << "," << y;
+      EXPECT_TRUE(o.free.contains(x, y))
+          << tree << ": " << x << "," << y << " outside the free part";
+      for (const auto& [name, rect] : o.shown)
+        EXPECT_FALSE(rect.contains(x, y)) << tree << ": " << x << "," << y << " under the " << name;
+    }
+  }
+}
+
+TEST(InspectCommand, HidingOrMovingAnOverlayFreesItsArea) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  const std::string common = sh_quote(k.tree) + " --select 0 --size 960x600 --print-screen";
+  const Overlays all = parse_overlays(inspect_run(common).output);
+  ASSERT_TRUE(all.shown.count("panel") && all.shown.count("legend"));
+
+  const auto r = inspect_run(common + " --hide panel,legend");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Overlays hidden = parse_overlays(r.output);
+  EXPECT_FALSE(hidden.shown.count("panel")) << r.output;
+  EXPECT_FALSE(hidden.shown.count("legend")) << r.output;
+  EXPECT_TRUE(hidden.shown.count("image")) << r.output;
+  EXPECT_GT(hidden.free.area(), all.free.area() * 1.2) << r.output;
+  // The view is fitted into the larger part: the drawing spreads over where the panel was.
+  bool where_the_panel_was = false;
+  for (const auto& [x, y] : drawn_points(parse_screen(r.output)))
+    where_the_panel_was |= all.shown.at("panel").contains(x, y);
+  EXPECT_TRUE(where_the_panel_was) << r.output;
+
+  // Key t hides the panel too; the free part grows at once (r refits into it).
+  const Overlays by_key = parse_overlays(inspect_run(common + " --press t").output);
+  EXPECT_FALSE(by_key.shown.count("panel"));
+  EXPECT_GT(by_key.free.area(), all.free.area());
+
+  // Key L moves the legend to the next corner clockwise (top left is the panel's, so: the
+  // bottom left goes to the top left, and the panel takes the bottom left).
+  const Overlays moved = parse_overlays(inspect_run(common + " --press L").output);
+  ASSERT_TRUE(moved.shown.count("legend") && moved.shown.count("panel"));
+  EXPECT_LT(moved.shown.at("legend").y0, 20);
+  EXPECT_GT(moved.shown.at("panel").y1, 580);
+}
+
+TEST(InspectCommand, TheLegendListsOnlyTheKindsTheTreeHas) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  const std::map<std::string, std::string> label_of = {
+      {"primary", "primary ray"},
+      {"reflected", "reflected ray"},
+      {"refracted", "refracted ray"},
+      {"shadow", "shadow feeler, reaches light"},
+      {"blocked", "shadow feeler, to its blocker"}};
+  for (const std::string& tree : {k.tree, k.lesson_tree}) {
+    const auto r = inspect_run(sh_quote(tree) + " --no-image --size 800x500 --print-screen");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::set<std::string> want;
+    for (const auto& s : parse_screen(r.output).styles) want.insert(label_of.at(s.kind));
+    std::set<std::string> rays_listed;
+    for (const auto& e : parse_overlays(r.output).legend) {
+      for (const auto& [style, label] : label_of)
+        if (e == label) rays_listed.insert(e);
+    }
+    EXPECT_EQ(rays_listed, want) << r.output;
+  }
+  // Lesson 1's pixel: a primary ray and its feeler, no spheres (the BVH): nothing else listed.
+  const Overlays lesson =
+      parse_overlays(inspect_run(sh_quote(k.lesson_tree) + " --no-image --print-screen").output);
+  for (const auto& e : lesson.legend) {
+    EXPECT_EQ(e.find("reflected"), std::string::npos) << e;
+    EXPECT_EQ(e.find("refracted"), std::string::npos) << e;
+    EXPECT_EQ(e.find("sphere"), std::string::npos) << e;
+  }
+  EXPECT_NE(std::find(lesson.legend.begin(), lesson.legend.end(), "primary ray"),
+            lesson.legend.end());
+}
+
+TEST(InspectCommand, FocusFramesARayAndItsSubtreeInTheFreeArea) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  // Lesson 4's pixel 196,110: ray 2 enters the slab and is totally reflected inside it (rays
+  // 3 to 7 are its subtree; the stage traces no shadow feelers).
+  const std::string tree = k.dir + "/lesson4.json";
+  ASSERT_EQ(run_command(sh_quote(bin_path("raystep")) + " trace " +
+                        sh_quote(source_path("lessons/04-refraction/scene.json")) +
+                        " --pixel 196,110 --stage refraction -o " + sh_quote(tree))
+                .exit_code,
+            0);
+  const auto json = [&] {
+    std::ifstream in(tree);
+    return nlohmann::json::parse(in);
+  }();
+  const auto& rays = json["pixels"][0]["samples"][0]["rays"];
+  std::set<int> subtree{2};
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& ray : rays)
+      if (ray.contains("parent") && subtree.count(ray["parent"].get<int>()) &&
+          subtree.insert(ray["id"].get<int>()).second)
+        grew = true;
+  }
+  ASSERT_GE(subtree.size(), 4u);
+
+  // How much of the free part the subtree's segments span: the larger of width and height.
+  const auto span = [&](const std::string& options, bool framed) {
+    const auto r =
+        inspect_run(sh_quote(tree) + " --view side --size 960x600 --print-screen " + options);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const Overlays o = parse_overlays(r.output);
+    double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+    for (const auto& s : parse_screen(r.output).segments) {
+      if (!subtree.count(s.id)) continue;
+      if (framed) {
+        EXPECT_TRUE(o.free.contains(s.x0, s.y0) && o.free.contains(s.x1, s.y1))
+            << "ray " << s.id << " leaves the free part\n"
+            << r.output;
+      }
+      x0 = std::min({x0, s.x0, s.x1});
+      x1 = std::max({x1, s.x0, s.x1});
+      y0 = std::min({y0, s.y0, s.y1});
+      y1 = std::max({y1, s.y0, s.y1});
+    }
+    return std::max((x1 - x0) / (o.free.x1 - o.free.x0), (y1 - y0) / (o.free.y1 - o.free.y0));
+  };
+  const double whole = span("", false), focused = span("--focus 2", true);
+  EXPECT_LT(whole, 0.5);     // in the whole tree's fit, the path inside the slab is small
+  EXPECT_GT(focused, 0.85);  // framed, it fills the free part (less its margins)
+  // --zoom 2 goes closer still: the subtree no longer fits.
+  const auto zoomed = inspect_run(sh_quote(tree) +
+                                  " --view side --size 960x600 --focus 2 "
+                                  "--zoom 2 --print-screen");
+  ASSERT_EQ(zoomed.exit_code, 0) << zoomed.output;
+  const Overlays zo = parse_overlays(zoomed.output);
+  bool outside = false;
+  for (const auto& s : parse_screen(zoomed.output).segments)
+    if (subtree.count(s.id))
+      outside |= !zo.free.contains(s.x0, s.y0) || !zo.free.contains(s.x1, s.y1);
+  EXPECT_TRUE(outside) << zoomed.output;
+  // Key f does what --focus does, for the selected ray.
+  EXPECT_GT(span("--select 2 --press f", true), 0.85);
+  EXPECT_EQ(inspect_run(sh_quote(tree) + " --focus 99").exit_code, 2);
+}
+
+TEST(InspectCommand, KeyXNumbersItsScreenshotsPastTheFilesThatExist) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  const std::string dir = output_dir("InspectCommand.KeyX-shots");
+  for (const char* old : {"raystep-inspect-1.png", "raystep-inspect-2.png"}) {
+    std::ofstream(dir + "/" + old) << "an earlier session's screenshot";
+  }
+  const auto r = run_command("cd " + sh_quote(dir) + " && " + display_prefix() + inspect() + " " +
+                             sh_quote(k.tree) + " --no-image --size 400x300 --press x --press x");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote raystep-inspect-3.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wrote raystep-inspect-4.png"), std::string::npos) << r.output;
+  for (const char* old : {"raystep-inspect-1.png", "raystep-inspect-2.png"}) {
+    std::ifstream in(dir + "/" + old);
+    std::string text;
+    std::getline(in, text);
+    EXPECT_EQ(text, "an earlier session's screenshot") << old << " was overwritten";
+  }
+  EXPECT_EQ(read_image_codes(dir + "/raystep-inspect-3.png").width(), 400);
+}
+
+TEST(InspectCommand, ThePanelShowsNoNegativeZeroAndNoLongNumbers) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  // The showcase's camera stands at x = 0: its primary ray's origin was "(-0.000, ...".
+  const std::string common = sh_quote(k.tree) + " --no-image --size 640x400 --print-panel";
+  auto r = inspect_run(common + " --select 0");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("origin    (0.000, "), std::string::npos) << r.output;
+  const std::regex negative_zero("-0(\\.0*)?(?![.0-9])"), long_number("[0-9]{8,}");
+  for (const std::string& select : {"0", "2", "9", "11"}) {
+    r = inspect_run(common + " --select " + select);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_FALSE(std::regex_search(r.output, negative_zero)) << r.output;
+    EXPECT_FALSE(std::regex_search(r.output, long_number)) << r.output;
+  }
+}
+
+TEST(InspectCommand, TheKeyHelpAndTheDocsListTheSameKeys) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  const auto r =
+      inspect_run(sh_quote(k.tree) + " --no-image --size 640x400 --print-panel --press h");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The help's key rows: after the empty line that ends the mouse lines, each row's label is
+  // what comes before the first run of two spaces; a row that starts with spaces carries on.
+  const std::string help = r.output.substr(r.output.find("--- help\n"));
+  std::set<std::string> in_help;
+  std::istringstream lines(help.substr(help.rfind("\n\n") + 2));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == ' ') continue;
+    in_help.insert(line.substr(0, line.find("  ")));
+  }
+  // docs/inspector.md's key table: the rows whose first cell is one `code` span.
+  std::ifstream docs(source_path("docs/inspector.md"));
+  std::set<std::string> in_docs;
+  const std::regex row("^\\| `([^`]+)` \\|");
+  bool in_keys = false;
+  for (std::string line; std::getline(docs, line);) {
+    if (line.rfind("## ", 0) == 0) in_keys = line == "## Mouse and keys";
+    std::smatch m;
+    if (in_keys && std::regex_search(line, m, row)) in_docs.insert(m[1]);
+  }
+  EXPECT_GE(in_help.size(), 20u) << help;
+  EXPECT_EQ(in_help, in_docs) << help;
 }
 
 }  // namespace
