@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/input_file.hpp"
 #include "core/json_text_check.hpp"
+#include "trace/tree_format.hpp"
 
 namespace raystep::student {
 
@@ -15,12 +16,49 @@ namespace {
 
 using Json = nlohmann::ordered_json;  // keeps the fields in the file's order
 
+// nlohmann's builder of a parsed value, stopping at the depth the readers allow: CBOR is not
+// checked as text first, and first_difference() walks the two trees recursively.
+class BoundedBuilder : public nlohmann::detail::json_sax_dom_parser<Json> {
+ public:
+  BoundedBuilder(Json& j, const std::string& path)
+      : json_sax_dom_parser<Json>(j, false), path_(path) {}
+  bool start_object(std::size_t n) { return deeper() && json_sax_dom_parser::start_object(n); }
+  bool start_array(std::size_t n) { return deeper() && json_sax_dom_parser::start_array(n); }
+  bool end_object() { return --depth_, json_sax_dom_parser::end_object(); }
+  bool end_array() { return --depth_, json_sax_dom_parser::end_array(); }
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+    const std::string what = e.what();
+    const auto at = what.find("syntax error");
+    throw InputError(path_, "byte " + std::to_string(position), "valid CBOR (a ray tree)",
+                     at == std::string::npos ? what : what.substr(at));
+  }
+
+ private:
+  bool deeper() {
+    if (++depth_ > kMaxTreeJsonDepth)
+      throw InputError(path_, "",
+                       "values nested at most " + std::to_string(kMaxTreeJsonDepth) + " deep",
+                       "deeper nesting");
+    return true;
+  }
+  const std::string& path_;
+  int depth_ = 0;
+};
+
 Json read_tree(const std::string& path) {
   const InputFile file(path, "a ray-tree file", kMaxTreeFileBytes);
   const std::string text = file.read_all();
-  // first_difference() walks the two trees recursively: bound their depth first.
-  check_json_text(text, path, kMaxTreeJsonDepth);
-  Json j = Json::parse(text, nullptr, false);
+  Json j;
+  // JSON or CBOR, told by the first byte as every ray-tree reader tells it (trace/tree_format.hpp).
+  if (!text.empty() &&
+      encoding_of_content(static_cast<unsigned char>(text[0])) == TreeEncoding::cbor) {
+    BoundedBuilder builder(j, path);
+    Json::sax_parse(text, &builder, Json::input_format_t::cbor);
+  } else {
+    // first_difference() walks the two trees recursively: bound their depth first.
+    check_json_text(text, path, kMaxTreeJsonDepth);
+    j = Json::parse(text, nullptr, false);
+  }
   if (j.is_discarded() || !j.is_object() || !j.contains("pixels") || !j["pixels"].is_array()) {
     throw InputError(path, "/pixels", "a ray tree written by raystep trace", "something else");
   }

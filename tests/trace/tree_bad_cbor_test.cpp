@@ -73,6 +73,8 @@ TEST_F(tree_bad_cbor, broken_files_name_the_file_and_the_place) {
        "expected end of input"},
       {"garbage.cbor", "\xBF\xFF\xFF\xFF garbage", "at byte ", "syntax error"},
       {"twice.cbor", twice, "at /format", "\"format\" again"},
+      {"deep.cbor", "\xA1\x61\x61" + std::string(100000, '\x81') + "\x01", "at /a/0/0/0",
+       "values nested at most 64 deep"},
       {"a-map-not-a-tree.cbor", "\xA1\x61\x61\x01", "at /",
        "a ray tree written by `raystep trace`"},
   };
@@ -95,6 +97,28 @@ TEST_F(tree_bad_cbor, broken_files_name_the_file_and_the_place) {
       EXPECT_NE(r.output.find(path + ": " + c.place), std::string::npos) << r.output;
     }
   }
+}
+
+// The lessons' check (raystep-student compare-trees) reads CBOR trees too.
+TEST_F(tree_bad_cbor, compare_trees_reads_cbor_and_names_a_broken_one) {
+  const std::string json = dir + "/good.json";
+  auto r = test::run_command(test::bin_path("raystep") + " trace " +
+                             test::source_path("lessons/01-primary-rays/scene.json") +
+                             " --pixel 3,3 --pixel 100,100 -o " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string student = test::bin_path("raystep-student") + " compare-trees ";
+  r = test::run_command(student + dir + "/good.cbor " + json);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("equal"), std::string::npos) << r.output;
+  const std::string cut = write_bytes(dir + "/cut.cbor", bytes.substr(0, bytes.size() / 2));
+  r = test::run_command(student + cut + " " + json);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(cut + ": at byte "), std::string::npos) << r.output;
+  const std::string deep =
+      write_bytes(dir + "/deep.cbor", "\xA1\x61\x61" + std::string(100000, '\x81') + "\x01");
+  r = test::run_command(student + deep + " " + json);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("nested at most 64 deep"), std::string::npos) << r.output;
 }
 
 }  // namespace
