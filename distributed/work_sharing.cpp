@@ -43,6 +43,7 @@ class Dispatcher {
     MPI_Status status;
     while (message_waiting(MPI_ANY_SOURCE, kTagRequest, status)) {
       any = true;
+      const auto start = std::chrono::steady_clock::now();
       const std::vector<unsigned char> bytes =
           receive_bytes(status.MPI_SOURCE, kTagRequest, status);
       if (!bytes.empty()) {
@@ -56,24 +57,34 @@ class Dispatcher {
       const int next = units_left() ? take_unit() : -1;
       if (next < 0) --requests_open_;  // that request is closed: the rank stops asking
       send_int(next, status.MPI_SOURCE, kTagWork);
+      ++answered_;
+      answer_seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
     return any;
   }
+  // Requests answered, and the time taken: receiving, placing the result, replying.
+  int answered() const { return answered_; }
+  double answer_seconds() const { return answer_seconds_; }
 
  private:
   int count_;
   const TakeResult& take_;
   int next_ = 0;
-  int requests_open_;  // requests that will still come, each to be answered -1 in the end
+  int requests_open_;
+  int answered_ = 0;
+  double answer_seconds_ = 0;  // requests that will still come, each to be answered -1 in the end
 };
 
 // What one rank did, for --sharing-report.
 // busy_seconds is wall time doing units; cpu_seconds the CPU time this thread spent on them,
 // which a loaded machine (other programs on the same cores) does not inflate.
+// On rank 0, answered and answer_seconds: the requests it answered and the time that took.
 struct RankWork {
   double units = 0, busy_seconds = 0, cpu_seconds = 0, bytes_sent = 0, setup_seconds = 0;
+  double answered = 0, answer_seconds = 0;
 };
-constexpr int kRankWorkFields = 5;
+constexpr int kRankWorkFields = 7;
 
 double thread_cpu_seconds() {
   timespec t{};
@@ -105,6 +116,8 @@ void report(const World& world, const RankWork& mine, double seconds, bool print
   const double helper_units = units - all[0].units;
   std::fprintf(stderr, "  rank 0 received %.0f bytes, %.0f bytes a unit\n", bytes,
                helper_units > 0 ? bytes / helper_units : 0.0);
+  std::fprintf(stderr, "  rank 0 answered %g requests, %.1f us each\n", all[0].answered,
+               all[0].answered > 0 ? 1e6 * all[0].answer_seconds / all[0].answered : 0.0);
 }
 
 void hand_out(const World& world, int count, const DoUnit& do_unit, const TakeResult& take,
@@ -135,6 +148,8 @@ void hand_out(const World& world, int count, const DoUnit& do_unit, const TakeRe
       wait_for_message(MPI_ANY_SOURCE, kTagRequest);  // nothing left to do: the last results
     }
   }
+  work.answered = d.answered();
+  work.answer_seconds = d.answer_seconds();
 }
 
 void help(const World& world, const DoUnit& do_unit, const SharingOptions& options,
