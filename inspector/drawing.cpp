@@ -206,17 +206,25 @@ double distance_to_segment(double x, double y, double x0, double y0, double x1, 
 
 std::optional<NodeRef> pick_on_screen(const std::vector<OnScreen>& items, double x, double y,
                                       double tolerance) {
+  const auto at = pick_index_on_screen(items, x, y, tolerance);
+  if (!at) return std::nullopt;
+  return items[*at].node;
+}
+
+std::optional<size_t> pick_index_on_screen(const std::vector<OnScreen>& items, double x, double y,
+                                           double tolerance) {
   constexpr double kPointBonus = 3.0;  // a hit point within 3 px of a segment's end wins
-  std::optional<NodeRef> best;
+  std::optional<size_t> best;
   double best_score = std::numeric_limits<double>::max(), best_depth = 0;
-  for (const OnScreen& item : items) {
+  for (size_t i = 0; i < items.size(); ++i) {
+    const OnScreen& item = items[i];
     const double dist = item.point ? std::hypot(item.x0 - x, item.y0 - y)
                                    : distance_to_segment(x, y, item.x0, item.y0, item.x1, item.y1);
     if (dist > tolerance) continue;
     const double score = item.point ? dist - kPointBonus : dist;
     if (score < best_score - 1e-9 ||
         (std::abs(score - best_score) <= 1e-9 && item.depth < best_depth)) {
-      best = item.node;
+      best = i;
       best_score = score;
       best_depth = item.depth;
     }

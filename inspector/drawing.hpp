@@ -107,6 +107,9 @@ struct OnScreen {
 // The item nearest the click within `tolerance` pixels; hit points win ties within a few pixels.
 std::optional<NodeRef> pick_on_screen(const std::vector<OnScreen>& items, double x, double y,
                                       double tolerance);
+// The same, as the index of the item in `items` (for a caller that keeps more about each item).
+std::optional<size_t> pick_index_on_screen(const std::vector<OnScreen>& items, double x, double y,
+                                           double tolerance);
 
 // Distance from (x, y) to the segment (x0, y0)-(x1, y1).
 double distance_to_segment(double x, double y, double x0, double y0, double x1, double y1);

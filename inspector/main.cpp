@@ -39,6 +39,7 @@ struct Args {
   std::string tree;
   std::string scene;
   int pixel_index = 0;
+  bool pixel_index_given = false;  // a region is shown whole, with this pixel chosen
   std::string trace_pixel;
   std::string screenshot;
   std::string size = "1280x800";
@@ -203,6 +204,7 @@ int run(const Args& a) {
     o.compare = &*comparison;
   }
 
+  o.choose_pixel = a.pixel_index_given;
   if (!a.select.empty()) o.select = ray_of("--select", a.select, tree.pixels[pixel_index]);
   if (!a.focus.empty()) o.focus = ray_of("--focus", a.focus, tree.pixels[pixel_index]);
   o.zoom = a.zoom;
@@ -264,7 +266,8 @@ int main(int argc, char** argv) {
   app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`")->required();
   app.add_option("--scene", a.scene, "Scene file (default: the one the tree names)");
   app.add_option("--pixel-index", a.pixel_index,
-                 "Which of the tree's pixels to show (0 = the first)")
+                 "Which of the tree's pixels to choose (0 = the first); a tree of several is "
+                 "shown whole")
       ->capture_default_str();
   app.add_option("--trace-pixel", a.trace_pixel,
                  "Trace pixel X,Y with the engine and show it (as a click on the image)");
@@ -326,6 +329,7 @@ int main(int argc, char** argv) {
       ->group("");
   try {
     app.parse(argc, argv);
+    a.pixel_index_given = app.count("--pixel-index") > 0;
   } catch (const CLI::Success& e) {
     return app.exit(e);  // --help, --version
   } catch (const CLI::ParseError& e) {

@@ -54,6 +54,8 @@ struct ViewOptions {
   bool offscreen = false;
   Filter filter;
   std::optional<NodeRef> select;
+  // A tree of several pixels is shown whole; --pixel-index chooses one in it at start.
+  bool choose_pixel = false;
   bool show_image = true;
   std::array<bool, kOverlayCount> hide{};  // --hide, by Overlay
   // --focus: the view is fitted to this ray and its subtree instead of the whole tree.

@@ -179,6 +179,7 @@ void InspectorWindow::Impl::build() {
   panel->SetBackground(0.02, 0.02, 0.03);
 
   build_meshes();
+  build_region();  // a region's bundle under the shown pixel's rays (view_region.cpp)
   if (opt.compare) {
     overlay = std::make_unique<CompareOverlay>(
         *opt.compare, std::filesystem::path(tree.path).filename().string());
@@ -424,6 +425,7 @@ void InspectorWindow::Impl::update_legend() {
     for (const auto& e : overlay->legend_entries()) entries.push_back({e.symbol, e.label, e.color});
   }
   const auto has_style = [&](Style s) {
+    if (showing_whole()) return region->has_style[static_cast<int>(s)];
     return std::any_of(full_drawing.segments.begin(), full_drawing.segments.end(),
                        [s](const Segment& seg) { return seg.style == s; });
   };
@@ -437,11 +439,13 @@ void InspectorWindow::Impl::update_legend() {
   for (const auto& [style, label] : rays_of) {
     if (has_style(style)) entries.push_back({line_symbol(), label, palette::style(style)});
   }
-  if (!full_drawing.hits.empty()) {
+  if (!full_drawing.hits.empty() || (showing_whole() && !region->all.hits.empty())) {
     entries.push_back({disc_symbol(true), "hit point", palette::kHit});
     entries.push_back({arrow_symbol(), "shading normal", palette::kNormal});
   }
-  if (!tree.spheres.empty() && spheres != SphereMode::none) {
+  // A region with no pixel chosen draws no tested spheres (view_layers.cpp, rebuild_spheres).
+  const bool no_tested = showing_whole() && !pixel_chosen && spheres == SphereMode::tested;
+  if (!tree.spheres.empty() && spheres != SphereMode::none && !no_tested) {
     entries.push_back({disc_symbol(false), "sphere tested: hit", palette::kSphereHit});
     entries.push_back({disc_symbol(false), "sphere tested: missed", palette::kSphereMiss});
   }

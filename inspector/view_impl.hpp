@@ -9,6 +9,7 @@
 //   view_pick.cpp    world to window pixels, picking, clicks, --print-screen
 //   view_panel.cpp   the panel's and the status line's text
 //   view_keys.cpp    the key table: every key, what it does, and the help made from it
+//   view_region.cpp  a tree of several pixels shown whole, a pixel chosen in it
 //   view_screenshot.cpp  writing what the window shows as a PNG
 //   view.cpp         the public InspectorWindow and the mouse
 #include <vtkActor.h>
@@ -32,6 +33,8 @@
 #include <vector>
 
 #include "compare_layer.hpp"
+#include "layers.hpp"
+#include "region_bundle.hpp"
 #include "scene_link.hpp"
 #include "screen_area.hpp"
 #include "view.hpp"
@@ -200,6 +203,42 @@ struct InspectorWindow::Impl {
   void step(const std::string& how);
   int max_generation();
   void key(const std::string& k);
+
+  // ---- a tree of several pixels shown whole (view_region.cpp) ------------------------------
+  // The file's pixels drawn together, made once when it has more than one; null otherwise.
+  std::unique_ptr<RegionBundle> region;
+  bool whole = false;         // key w: the bundle shown whole, else the shown pixel alone
+  bool pixel_chosen = false;  // in the whole view: pixel() is chosen, its rays highlighted
+  std::optional<Filter> region_filter;  // the filter the bundle's layers were last made with
+  RegionBundle::Shown region_shown;     // what that filter shows
+  vtkSmartPointer<vtkActor> region_rays, region_hits, region_normals, region_blockers, region_ends;
+  // The chosen pixel over the bundle, in a renderer of its own in front (layer 2).
+  vtkNew<vtkRenderer> region_front;
+  vtkSmartPointer<vtkActor> region_halo, region_front_selection, region_front_rays,
+      region_front_hits;
+  vtkNew<vtkGlyph3D> region_end_glyph;
+
+  // The bundle is drawn: the view is whole and the pixel shown is one of the file's (a pixel
+  // traced here by a click on the image is shown alone).
+  bool showing_whole() const;
+  void build_region();
+  // From rebuild(): the bundle's layers again only when the filter changed; the chosen pixel's
+  // halo always (one pixel's work).
+  void update_region();
+  void region_visibility();
+  // To the next (+1) or previous (-1) pixel in the file's order, chosen.
+  void step_pixel(int by);
+  void toggle_whole();
+  // Esc with no ray selected: back to the whole bundle with no pixel chosen.
+  bool unchoose_pixel();
+  // A click in the whole view: picks among all the pixels' rays (view_pick.cpp calls it).
+  std::string click_region(double x, double y);
+  // --print-screen's segments, hits and styles of the whole bundle, each with its pixel.
+  std::string describe_region_screen();
+  std::string region_panel() const;
+  // The image's marker with no pixel chosen: the region's outline.
+  void region_marker();
+  std::string region_status() const;
 
   // ---- screenshots (view_screenshot.cpp) ---------------------------------------------------
   void write_png(const std::string& path);

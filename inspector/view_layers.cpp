@@ -65,6 +65,7 @@ void InspectorWindow::Impl::rebuild() {
                     comparing_this_pixel());
   }
 
+  update_region();  // a region's bundle (view_region.cpp)
   rebuild_spheres();
   update_marker();
   update_legend();
@@ -80,7 +81,8 @@ bool InspectorWindow::Impl::comparing_this_pixel() const {
 
 // What the view is fitted to: the rays of both trees.
 Drawing InspectorWindow::Impl::fitted_drawing() const {
-  Drawing d = full_drawing;
+  // A region shown whole is fitted whole (its segments: the fit looks at nothing else).
+  Drawing d = showing_whole() ? Drawing{region->all.segments, {}, {}} : full_drawing;
   if (overlay) {
     const auto& more = overlay->drawing().segments;
     d.segments.insert(d.segments.end(), more.begin(), more.end());
@@ -90,7 +92,12 @@ Drawing InspectorWindow::Impl::fitted_drawing() const {
 
 void InspectorWindow::Impl::rebuild_spheres() {
   const PixelTree& p = pixel();
-  std::vector<SphereVisit> visits = sphere_visits(p, filter, selected);
+  // A region with no pixel chosen: its thousands of rays test most of the tree's upper levels,
+  // a cloud that hides the rays and costs seconds to draw; the tested spheres are the chosen
+  // pixel's (key s still shows a level of the whole tree).
+  std::vector<SphereVisit> visits = showing_whole() && !pixel_chosen
+                                        ? std::vector<SphereVisit>{}
+                                        : sphere_visits(p, filter, selected);
   auto split = [&](int want) {
     std::vector<SphereVisit> out;
     std::set<uint32_t> seen;
@@ -135,6 +142,7 @@ void InspectorWindow::Impl::rebuild_spheres() {
 
 void InspectorWindow::Impl::update_marker() {
   if (!marker) return;
+  if (showing_whole() && !pixel_chosen) return region_marker();  // the region's outline
   const PixelTree& p = pixel();
   const double W = tree.camera.width, H = tree.camera.height;
   const double cx = p.x + 0.5, cy = H - (p.y + 0.5);
@@ -180,6 +188,7 @@ void InspectorWindow::Impl::apply_visibility() {
   const bool image_on = shown[kImage] && image.width() > 0;
   panel->SetDraw(image_on);
   caption->SetVisibility(image_on);
+  region_visibility();
 }
 
 }  // namespace raystep::inspect

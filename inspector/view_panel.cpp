@@ -43,14 +43,18 @@ std::string InspectorWindow::Impl::filter_string() const {
 
 void InspectorWindow::Impl::update_texts() {
   text->SetInput(panel_string().c_str());
-  std::string st = std::filesystem::path(tree.path).filename().string() + "  pixel " +
-                   std::to_string(pixel().x) + "," + std::to_string(pixel().y) + "\nview " +
-                   name_in(kViewPresetNames, view) + ", " + filter_string();
+  std::string st =
+      std::filesystem::path(tree.path).filename().string() +
+      (region ? region_status()
+              : "  pixel " + std::to_string(pixel().x) + "," + std::to_string(pixel().y)) +
+      "\nview " + name_in(kViewPresetNames, view) + ", " + filter_string();
   if (!tree.spheres.empty()) {
     st += "\nspheres: ";
-    st += spheres == SphereMode::tested ? "tested by the rays shown"
-          : spheres == SphereMode::all  ? "level " + std::to_string(sphere_level) + " of the tree"
-                                        : "off";
+    st += spheres == SphereMode::tested
+              ? (showing_whole() && !pixel_chosen ? "tested (by a chosen pixel's rays)"
+                                                  : "tested by the rays shown")
+          : spheres == SphereMode::all ? "level " + std::to_string(sphere_level) + " of the tree"
+                                       : "off";
   }
   if (focus) st += "\nframed: ray " + std::to_string(focus->id) + " and its subtree (f)";
   st += "\nopacity " + fmt("%.2f", meshes->GetProperty()->GetOpacity(), 0) + "   h: keys";
@@ -60,6 +64,7 @@ void InspectorWindow::Impl::update_texts() {
 
 std::string InspectorWindow::Impl::panel_string() const {
   const std::string compared = overlay && show_compare ? overlay->summary() : "";
+  if (showing_whole() && !pixel_chosen) return compared + region_panel();
   if (selected) {
     const std::string d = describe_node(tree, pixel(), *selected);
     if (!d.empty()) return compared + d;

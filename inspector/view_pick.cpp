@@ -101,6 +101,7 @@ std::string InspectorWindow::Impl::click(double x, double y) {
       return "clicked beside the image";
     return trace_pixel(px, py);
   }
+  if (showing_whole()) return click_region(x, y);  // among every pixel's rays (view_region.cpp)
   const auto picked = pick_on_screen(on_screen(), x, y, kPickTolerance);
   selected = picked;
   rebuild();
@@ -126,7 +127,11 @@ std::string InspectorWindow::Impl::describe_screen() {
   main->ResetCameraClippingRange();
   std::string out;
   char line[256];
+  // A region shown whole: every pixel's segments and hits, each with its pixel.
+  const bool one_pixel = !showing_whole();
+  if (!one_pixel) out += describe_region_screen();
   for (const OnScreen& s : on_screen()) {
+    if (!one_pixel) break;
     const RayNode& n = pixel().samples[s.node.sample].rays[s.node.id];
     if (s.point) {
       std::snprintf(line, sizeof line, "hit %d %d %.2f %.2f\n", s.node.sample, s.node.id, s.x0,
@@ -140,7 +145,7 @@ std::string InspectorWindow::Impl::describe_screen() {
   // Segments' styles (a blocked feeler is red up to its blocker) in drawing order.
   for (const Segment& s : drawing.segments) {
     auto p = project_segment(s.a, s.b);
-    if (!p || !shown[kRays]) continue;
+    if (!p || !shown[kRays] || !one_pixel) continue;
     std::snprintf(line, sizeof line, "style %d %d %s %.2f %.2f %.2f %.2f\n", s.node.sample,
                   s.node.id, style_name(s.style), p->first.x, p->first.y, p->second.x, p->second.y);
     out += line;
