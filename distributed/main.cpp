@@ -59,8 +59,8 @@ std::function<int()> guarded(std::function<int()> run, StartAgreement& agreement
     try {
       code = run();
     } catch (...) {
-      if (!agreement.settled()) {
-        agreement.failed();
+      if (!agreement.work_started()) {  // before the work, or the agreement said no
+        if (!agreement.settled()) agreement.failed();
         throw;
       }
       std::string message;

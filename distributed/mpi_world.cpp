@@ -24,15 +24,15 @@ class Pause {
  private:
   int polls_ = 0;
 };
+}  // namespace
 
 // Rank 0 says so; the others, stopped by the same signal, need not say it again.
-void check_interrupt() {
+void stop_if_interrupted() {
   if (!cli::interrupted()) return;
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   abandon_job(cli::kExitInterrupted, rank == 0 ? "interrupted: no output written\n" : nullptr);
 }
-}  // namespace
 
 World World::of(MPI_Comm comm) {
   World w;
@@ -54,7 +54,7 @@ void wait_for(MPI_Request& request) {
     int done = 0;
     MPI_Test(&request, &done, MPI_STATUS_IGNORE);
     if (done) return;
-    check_interrupt();
+    stop_if_interrupted();
     pause();
   }
 }
@@ -69,7 +69,7 @@ void wait_for_message(int source, int tag) {
   Pause pause;
   MPI_Status status;
   while (!message_waiting(source, tag, status)) {
-    check_interrupt();
+    stop_if_interrupted();
     pause();
   }
 }
@@ -77,7 +77,7 @@ void wait_for_message(int source, int tag) {
 std::vector<unsigned char> receive_bytes(int source, int tag, MPI_Status& status) {
   Pause pause;
   while (!message_waiting(source, tag, status)) {
-    check_interrupt();
+    stop_if_interrupted();
     pause();
   }
   int count = 0;

@@ -25,6 +25,9 @@ struct World {
 // rank while the others wait for it. Prints `message` first, once, from the rank that calls.
 [[noreturn]] void abandon_job(int code, const char* message);
 
+// Ends the job (exit code 130) when a stop request (signal) has come; else returns at once.
+void stop_if_interrupted();
+
 // Polls until `request` completes; a stop request (signal) abandons the job with exit code 130.
 void wait_for(MPI_Request& request);
 

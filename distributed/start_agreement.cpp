@@ -22,6 +22,13 @@ void StartAgreement::ready() {
 
 void StartAgreement::failed() { agree(1); }
 
+bool StartAgreement::work_started() const {
+  if (!settled()) return false;
+  for (const int s : statuses_)
+    if (s != 0) return false;
+  return true;
+}
+
 bool StartAgreement::failed_without_root() const {
   return settled() && world_.rank != 0 && statuses_[world_.rank] != 0 && statuses_[0] == 0;
 }

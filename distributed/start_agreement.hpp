@@ -21,6 +21,8 @@ class StartAgreement {
   void failed();
 
   bool settled() const { return !statuses_.empty(); }
+  // Every rank was ready: the work has begun.
+  bool work_started() const;
   // Failed here while rank 0 did not: this rank's own message is the one to show.
   bool failed_without_root() const;
 

@@ -133,6 +133,7 @@ void hand_out(const World& world, int count, const DoUnit& do_unit, const TakeRe
     answering_cpu += thread_cpu_seconds() - cpu;
   };
   while (d.units_left() || d.helpers_asking()) {
+    stop_if_interrupted();  // between its own units; the waits poll on their own
     const bool answered = d.answer_waiting();
     if (d.units_left()) {
       const int index = d.take_unit();
