@@ -170,6 +170,12 @@ PixelTree PixelTracer::trace(int x, int y) {
 
 Image PixelTracer::preview(int max_width) {
   ensure_ready();
+  const bool fast = options_.accel == AccelKind::bvh || options_.accel == AccelKind::embree;
+  RenderOptions preview_options = options_;
+  if (!fast) {
+    preview_options.accel = AccelKind::bvh;
+    if (!preview_accel_) preview_accel_ = make_accelerator(scene_, preview_options);
+  }
   const Camera full = scene_.camera;
   const int w = std::max(1, std::min(full.width, max_width));
   const int h = std::max(1, static_cast<int>(std::lround(double(full.height) * w / full.width)));
@@ -177,7 +183,7 @@ Image PixelTracer::preview(int max_width) {
   scene_.camera.height = h;
   Image image;
   try {
-    image = render_image(scene_, *accel_, options_, *textures_);
+    image = render_image(scene_, fast ? *accel_ : *preview_accel_, preview_options, *textures_);
   } catch (...) {
     scene_.camera = full;
     throw;

@@ -42,7 +42,9 @@ class PixelTracer {
   // (the same function traces it: trace_pixel, trace/pixel_trace.hpp).
   PixelTree trace(int x, int y);
   // The whole image at most `max_width` pixels wide (same aspect, same options): the picture a
-  // student clicks in. Returned as linear RGB like a render.
+  // student clicks in. Returned as linear RGB like a render. Rendered with the BVH whatever the
+  // tree's accelerator: every accelerator gives the same image (tests/accel), and the sphere
+  // tree of stage hierarchies took most of the inspector's start.
   Image preview(int max_width);
   // Messages about the accelerator (e.g. Embree missing and the BVH used instead).
   const std::vector<std::string>& notes() const { return notes_; }
@@ -53,6 +55,7 @@ class PixelTracer {
   Scene& scene_;
   RenderOptions options_;
   std::unique_ptr<Accelerator> accel_;
+  std::unique_ptr<Accelerator> preview_accel_;  // the BVH, when accel_ is something slower
   std::unique_ptr<TextureSampler> textures_;
   std::vector<std::string> notes_;
 };
