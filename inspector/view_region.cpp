@@ -87,8 +87,8 @@ void InspectorWindow::Impl::build_region() {
   if (count < 2) return;
   region = std::make_unique<RegionBundle>(draw_region(tree, scene, count));
   whole = true;
-  // --pixel-index, --select and --focus name a pixel: it starts chosen.
-  pixel_chosen = opt.choose_pixel || selected.has_value() || focus.has_value();
+  // --pixel-index, --select, --focus and --compare (of one pixel) name a pixel: it starts chosen.
+  pixel_chosen = opt.choose_pixel || selected.has_value() || focus.has_value() || opt.compare;
 
   region_rays = actor_for(vtkNew<vtkPolyData>().Get(), true);
   region_rays->GetProperty()->SetLineWidth(2.0);
