@@ -37,12 +37,13 @@ std::string mpirun3() {
 }
 std::string raystep() { return shell_quote(test::bin_path("raystep")); }
 
-#define SKIP_WITHOUT_MPI()                                                                   \
-  do {                                                                                       \
-    if (!fs::exists(test::bin_path("raystep-mpi")))                                          \
-      GTEST_SKIP() << "raystep-mpi is not built (CMake found no MPI, or RAYSTEP_BUILD_MPI "  \
-                      "is OFF): apt-get install openmpi-bin libopenmpi-dev";                 \
-    if (!mpirun_present()) GTEST_SKIP() << "no mpirun on PATH: apt-get install openmpi-bin"; \
+#define SKIP_WITHOUT_MPI()                                                                     \
+  do {                                                                                         \
+    if (!fs::exists(test::bin_path("raystep-mpi")))                                            \
+      GTEST_SKIP()                                                                             \
+          << "raystep-mpi is not built (CMake found no MPI, RAYSTEP_BUILD_MPI is "             \
+             "OFF, or this is a sanitizer build): apt-get install openmpi-bin libopenmpi-dev"; \
+    if (!mpirun_present()) GTEST_SKIP() << "no mpirun on PATH: apt-get install openmpi-bin";   \
   } while (0)
 
 // How many times `needle` occurs in `text`.
