@@ -53,12 +53,7 @@ json read_json(const std::string& path) {
   return json::parse(in);
 }
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_all;
 
 std::vector<std::string> names_in_folder(const std::string& dir) {
   std::vector<std::string> out;

@@ -16,12 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::shell_quote;
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_all;
 
 TEST(FramePath, NumberGoesBeforeTheExtension) {
   EXPECT_EQ(cli::frame_path("out/anim.png", 1), "out/anim_0001.png");

@@ -20,12 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_all;
 
 void make_old(const std::string& path) {
   fs::last_write_time(path, fs::file_time_type::clock::now() - std::chrono::minutes(5));

@@ -19,12 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::shell_quote;
 
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using test::read_all;
 
 bool mpirun_present() { return test::run_command("command -v mpirun").exit_code == 0; }
 

@@ -1,6 +1,8 @@
 #pragma once
 // Where tests find the repository, the built programs and a folder to write into.
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace raystep::test {
@@ -17,6 +19,13 @@ inline std::string output_dir(const std::string& name) {
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
+}
+// A file's bytes, whole ("" when it cannot be read): to compare outputs byte for byte.
+inline std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace raystep::test
