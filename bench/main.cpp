@@ -1,4 +1,4 @@
-// raystep-bench: the benchmarks of issue 4 (bench/README.md). bench/run.sh is the usual way in.
+// raystep-bench: the speed benchmarks (bench/README.md). bench/run.sh is the usual way in.
 //   raystep-bench throughput  [--out DIR] [--quick]
 //   raystep-bench render      [--out DIR] [--quick] [--raystep PATH] [--exporter PATH]
 //   raystep-bench experiments [--out DIR] [--quick] [--only 1|2|3]

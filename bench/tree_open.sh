@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Big ray trees (issue 14): the costliest 64x64 region of the showcase -- the glass ball, with
+# Big ray trees: the costliest 64x64 region of the showcase -- the glass ball, with
 # --aa, at stage hierarchies (every ray also records the spheres it tested) -- traced to JSON
 # and to CBOR, then opened whole by the inspector (a headless --screenshot, as a student opens
 # it). Measures each file's size, the trace's time, and the inspector's wall time and peak

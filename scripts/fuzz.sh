@@ -49,7 +49,7 @@ for f in tests/bad-inputs/meshes/*; do
 done
 printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$work/mesh-import/tri.obj"
 printf '\x02OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/mesh-import/tri.off"
-# Texture coordinates that are not numbers (issue #11): must be refused, not carried on.
+# Texture coordinates that are not numbers: must be refused, not carried on.
 printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nvt nan inf\nvt 1e999 0\nvt 0 0\nf 1/1 2/2 3/3\n' > "$work/mesh-import/nan-uv.obj"
 
 # Ray-tree reader: small trees written by raystep trace, and one nested 60,000 levels deep.
@@ -69,7 +69,7 @@ for i in "${!formats[@]}"; do
   fi
   rm -f "$image"
 done
-# A header that claims 16384 x 16384 texels over three bytes of pixels (issue #11).
+# A header that claims 16384 x 16384 texels over three bytes of pixels.
 printf '\x07P6\n16384 16384\n255\n\0\0\0' > "$work/texture-load/lying-header.ppm"
 
 # BVH build: small scenes in each of the encodings the target reads.

@@ -1,4 +1,4 @@
-// Every accelerator answers the same question as brute force (issue 4): the nearest triangle a
+// Every accelerator answers the same question as brute force: the nearest triangle a
 // ray hits, and every triangle on a shadow feeler's segment. The sphere tree (both child
 // orders) and the BVH run the engine's own triangle test on the candidates their hierarchy
 // leaves, so they must agree with brute force exactly: the same triangle, the same distance.

@@ -1,4 +1,4 @@
-// Coordinates of any finite size (issue 11). The scene loader keeps what the tracer sees within
+// Coordinates of any finite size. The scene loader keeps what the tracer sees within
 // +-1e9 (check_world_extent), but the accelerators are built from Scene structs that tests,
 // benchmarks and fuzzers make directly: each must build and answer over any finite doubles,
 // including values past the float range of the BVH's boxes, without reading or writing out of

@@ -1,4 +1,4 @@
-// The command line as people expect it (issue 13): --version, CLI11's errors in raystep's own
+// The command line as people expect it: --version, CLI11's errors in raystep's own
 // "error: ..." style with a did-you-mean, and warnings about materials the chosen transparency
 // model ignores, printed once by `render` and by `trace`.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // JSON written to break the readers, run through every program that reads JSON: raystep
 // (scenes), raystep-inspect (ray trees) and raystep-student compare-trees (two trees). Each must
-// answer with exit code 2 and a short message at the right place, never a crash (issue 11).
+// answer with exit code 2 and a short message at the right place, never a crash.
 #include <gtest/gtest.h>
 
 #include <fstream>

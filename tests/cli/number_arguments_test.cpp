@@ -1,4 +1,4 @@
-// Numbers on the command line (issue #11): a value too large for an int must not wrap around
+// Numbers on the command line: a value too large for an int must not wrap around
 // into another, valid-looking pixel, and `nan` must not slip through a range check (every
 // comparison with NaN is false, so `x < min || x > max` lets it pass).
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Where raystep may write (issue #11): never over one of the run's own inputs, never over
+// Where raystep may write: never over one of the run's own inputs, never over
 // anything but a regular file, a missing folder or a too-long name found before the render, no
 // temporary file left behind by a signal, and a ray tree too large for memory is a clear error.
 #include <gtest/gtest.h>

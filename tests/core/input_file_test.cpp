@@ -1,5 +1,5 @@
 // An input is a regular file of bounded size, or a message that says what the path names
-// instead (issue #11). FIFOs, sparse files and symlinks are made here, at test time.
+// instead. FIFOs, sparse files and symlinks are made here, at test time.
 #include "core/input_file.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// TempFile (issue #11): the temporary file is created new (never opened through a planted
+// TempFile: the temporary file is created new (never opened through a planted
 // symlink or over someone's file), under a name nobody can predict, in the output's folder, and
 // a later TempFile of the same output removes the ones their creators abandoned.
 #include "core/temp_file.hpp"

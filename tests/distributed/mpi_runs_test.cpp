@@ -1,4 +1,4 @@
-// raystep-mpi run as a program under mpirun (issue 16, docs/distributed.md): three ranks make
+// raystep-mpi run as a program under mpirun (docs/distributed.md): three ranks make
 // the same bits as one raystep process, a rank that dies fails the run cleanly, and bad input
 // is reported once. Skipped, saying why, when mpirun or raystep-mpi is absent.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// A mesh file is checked before the importer runs (issue #11): counts against the limits,
+// A mesh file is checked before the importer runs: counts against the limits,
 // numbers for being finite and in range, and the importer itself runs with a memory limit
 // and stops on Ctrl-C. Every file here is tiny and written at test time.
 #include <gtest/gtest.h>

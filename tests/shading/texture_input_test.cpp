@@ -1,4 +1,4 @@
-// A texture file is checked before its pixels are read (issue #11): a header that claims
+// A texture file is checked before its pixels are read: a header that claims
 // more than the limit or more than the file can hold, a file that is no image, a FIFO, a
 // 2 GB sparse file. And a lookup with a non-finite texture coordinate stays inside the image.
 #include <gtest/gtest.h>

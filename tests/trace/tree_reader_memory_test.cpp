@@ -1,5 +1,5 @@
 // Reading a large ray tree keeps memory near the size of what is read, not of the parsed JSON
-// document (issue 11: a tree of a million rays needed 7.4 GB). parse_tree turns each pixel into
+// document (a tree of a million rays once needed 7.4 GB). parse_tree turns each pixel into
 // the model as soon as its object closes and drops its JSON; a tree written in another member
 // order (pixels before the header) is still read, whole.
 #include <gtest/gtest.h>
