@@ -28,6 +28,7 @@
 #include "render/ray_observer.hpp"
 #include "support/paths.hpp"
 #include "support/run.hpp"
+#include "vtp_file.hpp"
 
 namespace raystep::inspect {
 namespace {
@@ -38,15 +39,6 @@ using test::shell_quote;
 
 std::string raystep_cmd() { return shell_quote(test::bin_path("raystep")); }
 std::string inspect_cmd() { return shell_quote(test::bin_path("raystep-inspect")); }
-
-vtkSmartPointer<vtkPolyData> read_vtp(const std::string& path) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(reader->GetOutput());
-  return out;
-}
 
 json read_json(const std::string& path) {
   std::ifstream in(path);

@@ -16,21 +16,13 @@
 
 #include "support/paths.hpp"
 #include "support/run.hpp"
+#include "vtp_file.hpp"
 
 namespace raystep::inspect {
 namespace {
 
 namespace fs = std::filesystem;
 std::string sh_quote(const std::string& s) { return "'" + s + "'"; }
-
-vtkSmartPointer<vtkPolyData> read_vtp(const std::string& path) {
-  vtkNew<vtkXMLPolyDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(reader->GetOutput());
-  return out;
-}
 
 struct Expected {
   long long rays = 0, hits = 0, blockers = 0, sphere_tests = 0, triangles = 0, lights = 0;

@@ -12,19 +12,12 @@
 #include "scene/scene_json.hpp"
 #include "support/paths.hpp"
 #include "support/run.hpp"
+#include "support/small_showcase.hpp"
 
 namespace raystep {
 namespace {
 
-const Scene& showcase() {
-  static const Scene scene = [] {
-    SceneDescription d = load_scene_description(test::source_path("scenes/showcase.json"));
-    d.camera.width = 100;
-    d.camera.height = 75;
-    return build_scene(d);
-  }();
-  return scene;
-}
+const Scene& showcase() { return test::small_showcase(); }
 
 // Pixels of the 100x75 showcase: the glass ball, the mirror ball, the bunny, the floor, the sky,
 // the crate's edge.

@@ -14,6 +14,7 @@
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
 #include "support/paths.hpp"
+#include "support/small_showcase.hpp"
 #include "trace/pixel_trace.hpp"
 #include "trace/ray_tree_json.hpp"
 #include "trace/tree_reader.hpp"
@@ -21,15 +22,7 @@
 namespace raystep {
 namespace {
 
-const Scene& showcase() {
-  static const Scene scene = [] {
-    SceneDescription d = load_scene_description(test::source_path("scenes/showcase.json"));
-    d.camera.width = 100;
-    d.camera.height = 75;
-    return build_scene(d);
-  }();
-  return scene;
-}
+const Scene& showcase() { return test::small_showcase(); }
 
 // Equal to the bit, or both NaN (the writer stores a NaN as null, read back as NaN).
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
