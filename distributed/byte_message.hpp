@@ -56,7 +56,9 @@ class ByteReader {
     if (count > (bytes_.size() - at_) / (sizeof(T) == 0 ? 1 : sizeof(T)))
       throw std::runtime_error("a message between ranks is shorter than its contents say");
     std::vector<T> values(count);
-    std::memcpy(values.data(), take(count * sizeof(T)), count * sizeof(T));
+    const auto* from = take(count * sizeof(T));
+    // An empty vector's data() may be null, and memcpy's pointers must never be, even for 0 bytes.
+    if (count > 0) std::memcpy(values.data(), from, count * sizeof(T));
     return values;
   }
   template <class T>

@@ -10,6 +10,7 @@
 
 #include "support/paths.hpp"
 #include "support/run.hpp"
+#include "support/sanitizer.hpp"
 #include "trace/tree_reader.hpp"
 
 namespace raystep {
@@ -45,6 +46,9 @@ TEST(tree_reader_memory, a_large_tree_is_read_in_about_its_own_size) {
   const std::string text = traced_region("region.json", "380,270,427,317");
   ASSERT_GT(text.size(), 5u << 20);
   if (!reset_peak()) GTEST_SKIP() << "cannot reset the peak memory counter here";
+  // AddressSanitizer keeps freed memory in quarantine instead of reusing it, so the peak would
+  // count every pixel's parsed values, freed or not: the bound holds for the ordinary build.
+  if (test::kAddressSanitizer) GTEST_SKIP() << "the peak counts ASan's quarantine, not the reader";
   const size_t before = peak_bytes();
   const TreeFile t = parse_tree(text, "region.json");
   const size_t growth = peak_bytes() - before;
