@@ -80,19 +80,6 @@ vtkSmartPointer<vtkPolyData> dashed_symbol() {
   return pd;
 }
 
-vtkSmartPointer<vtkPolyData> bar_symbol(double half_height) {
-  vtkNew<vtkPoints> p;
-  vtkNew<vtkCellArray> c;
-  const vtkIdType ids[4] = {
-      p->InsertNextPoint(0, -half_height, 0), p->InsertNextPoint(1, -half_height, 0),
-      p->InsertNextPoint(1, half_height, 0), p->InsertNextPoint(0, half_height, 0)};
-  c->InsertNextCell(4, ids);
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(p);
-  pd->SetPolys(c);
-  return pd;
-}
-
 std::string file_name(const std::string& path) {
   return std::filesystem::path(path).filename().string();
 }

@@ -384,4 +384,17 @@ std::array<double, 6> bounds_of(const Drawing& d, const Camera& c, bool with_cam
   return b;
 }
 
+vtkSmartPointer<vtkPolyData> bar_symbol(double half_height) {
+  vtkNew<vtkPoints> p;
+  vtkNew<vtkCellArray> c;
+  const vtkIdType ids[4] = {
+      p->InsertNextPoint(0, -half_height, 0), p->InsertNextPoint(1, -half_height, 0),
+      p->InsertNextPoint(1, half_height, 0), p->InsertNextPoint(0, half_height, 0)};
+  c->InsertNextCell(4, ids);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(p);
+  pd->SetPolys(c);
+  return pd;
+}
+
 }  // namespace raystep::inspect

@@ -62,4 +62,8 @@ vtkSmartPointer<vtkPolyData> spot_cone(const Light& light, double length);
 // A ray drawing's bounds (with the camera's eye and screen), for fitting the view.
 std::array<double, 6> bounds_of(const Drawing& d, const Camera& c, bool with_camera);
 
+// A legend symbol: a bar from x 0 to 1, `half_height` above and below its middle. The legend
+// scales a symbol to its box, and a bare line would sit on the box's floor.
+vtkSmartPointer<vtkPolyData> bar_symbol(double half_height);
+
 }  // namespace raystep::inspect

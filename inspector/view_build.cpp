@@ -56,22 +56,6 @@ vtkSmartPointer<vtkActor> actor_of(vtkPolyDataMapper* mapper, bool colored, bool
   return a;
 }
 
-// A short thick bar: the legend scales a symbol to its box, and a bare line would sit on its floor.
-vtkSmartPointer<vtkPolyData> line_symbol() {
-  vtkNew<vtkPoints> p;
-  p->InsertNextPoint(0, -0.12, 0);
-  p->InsertNextPoint(1, -0.12, 0);
-  p->InsertNextPoint(1, 0.12, 0);
-  p->InsertNextPoint(0, 0.12, 0);
-  vtkNew<vtkCellArray> c;
-  const vtkIdType ids[4] = {0, 1, 2, 3};
-  c->InsertNextCell(4, ids);
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->SetPoints(p);
-  pd->SetPolys(c);
-  return pd;
-}
-
 vtkSmartPointer<vtkPolyData> disc_symbol(bool filled) {
   vtkNew<vtkPoints> p;
   const int n = 16;
@@ -437,7 +421,7 @@ void InspectorWindow::Impl::update_legend() {
       {Style::blocked, "shadow feeler, to its blocker"},
   };
   for (const auto& [style, label] : rays_of) {
-    if (has_style(style)) entries.push_back({line_symbol(), label, palette::style(style)});
+    if (has_style(style)) entries.push_back({bar_symbol(0.12), label, palette::style(style)});
   }
   if (!full_drawing.hits.empty() || (showing_whole() && !region->all.hits.empty())) {
     entries.push_back({disc_symbol(true), "hit point", palette::kHit});
