@@ -9,11 +9,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string_view>
 
+#include "accel/bvh_boxes.hpp"
+#include "accel/bvh_leaves.hpp"
 #include "geometry/triangle_frame.hpp"
 #include "scene/scene.hpp"
 
@@ -27,17 +31,17 @@ constexpr float kNodeCost = 1.0f, kTriCost = 1.0f;
 constexpr uint32_t kMaxLeaf = 4;           // a node this small becomes a leaf when SAH says so
 constexpr uint32_t kHardLeaf = 16;         // ... and always when no split separates its centroids
 constexpr int kMedianDepth = 96;           // from this depth on, median splits (bounds the depth)
-constexpr int kStackSize = 3 * 128;        // 3 entries per level of the 4-wide tree, which is no
+constexpr int kStackSize = 7 * 128;        // 7 entries per level of the 8-wide tree, which is no
                                            // deeper than the binary one: kMedianDepth + log2(n)
 constexpr uint32_t kParallelGrain = 4096;  // subtrees below this size are built by one task
-// A child reference (Node4::child): a node's index, or a leaf: kLeafBit, its first triangle
+// A child reference (Node::child): a node's index, or a leaf: kLeafBit, its first triangle
 // shifted by kCountBits, and its count minus 1 (so at most 16 triangles, 2^27 in all).
 constexpr uint32_t kLeafBit = 0x80000000u;
 constexpr uint32_t kCountBits = 4;
 constexpr uint32_t kCountMask = (1u << kCountBits) - 1;
 static_assert(kHardLeaf <= (1u << kCountBits));
 
-// A node of the binary tree the build makes first (then collapsed into 4-wide nodes).
+// A node of the binary tree the build makes first (then collapsed into 8-wide nodes).
 struct BinNode {
   float lo[3];
   uint32_t first;  // interior: the left child (the right is first + 1); leaf: first triangle
@@ -359,7 +363,16 @@ void parallel_or_serial(int threads, size_t n, size_t grain, const F& f) {
 
 }  // namespace
 
-Bvh::Bvh(const Scene& scene, int threads) {
+const char* bvh_isa_name(BvhIsa isa) { return isa == BvhIsa::avx2 ? "avx2" : "sse"; }
+
+BvhIsa pick_bvh_isa() {
+  const char* asked = std::getenv("RAYSTEP_ISA");
+  if (asked && std::string_view(asked) == "sse") return BvhIsa::sse;
+  return cpu_has_avx2() ? BvhIsa::avx2 : BvhIsa::sse;
+}
+
+Bvh::Bvh(const Scene& scene, int threads, BvhIsa isa)
+    : isa_(isa == BvhIsa::avx2 && cpu_has_avx2() ? BvhIsa::avx2 : BvhIsa::sse) {
   const auto start = std::chrono::steady_clock::now();
   if (threads > 0) {
     tbb::task_arena arena(threads);
@@ -510,8 +523,8 @@ void Bvh::build(const Scene& scene, int threads) {
     stats_.sah_cost = cost;
   }
 
-  // 2. Collapse into 4-wide nodes: a node takes its two children, then keeps replacing the
-  // interior child of largest surface area by that child's two children, up to four.
+  // 2. Collapse into 8-wide nodes: a node takes its two children, then keeps replacing the
+  // interior child of largest surface area by that child's two children, up to eight.
   nodes_.clear();
   nodes_.reserve(bin.size() / 2 + 1);
   struct Pending4 {
@@ -524,14 +537,14 @@ void Bvh::build(const Scene& scene, int threads) {
     const Pending4 p = todo.back();
     todo.pop_back();
     stats_.depth = std::max(stats_.depth, p.depth);
-    uint32_t kids[4];
+    uint32_t kids[kWidth];
     int k = 0;
     if (bin[p.bin].count > 0) {
       kids[k++] = p.bin;  // a tree that is a single leaf: a root with one child
     } else {
       kids[k++] = bin[p.bin].first;
       kids[k++] = bin[p.bin].first + 1;
-      while (k < 4) {
+      while (k < kWidth) {
         int widest = -1;
         float widest_area = -1.0f;
         for (int i = 0; i < k; ++i) {
@@ -546,8 +559,8 @@ void Bvh::build(const Scene& scene, int threads) {
         kids[k++] = bin[split].first + 1;
       }
     }
-    Node4 out;
-    for (int i = 0; i < 4; ++i) {
+    Node out;
+    for (int i = 0; i < kWidth; ++i) {
       out.lo_x[i] = out.lo_y[i] = out.lo_z[i] = kInf;  // an empty slot: no ray meets it
       out.hi_x[i] = out.hi_y[i] = out.hi_z[i] = -kInf;
       out.child[i] = 0;
@@ -582,81 +595,16 @@ void Bvh::build(const Scene& scene, int threads) {
     for (size_t i = b; i < e; ++i) {
       const uint32_t t = prims[i].id;
       index_[i] = t;
-      tris_[i] = {scene.vertex(t, 0), scene.vertex(t, 1), scene.vertex(t, 2)};
+      const Vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
+      tris_[i] = {{a.x, b.x, c.x, a.x}, {a.y, b.y, c.y, a.y}, {a.z, b.z, c.z, a.z}};
     }
   });
   stats_.nodes = nodes_.size();
-  stats_.bytes = nodes_.capacity() * sizeof(Node4) + tris_.capacity() * sizeof(Tri) +
+  stats_.bytes = nodes_.capacity() * sizeof(Node) + tris_.capacity() * sizeof(Tri) +
                  index_.capacity() * sizeof(uint32_t);
 }
 
-// The ray as the boxes see it: float, widened by `pad` (a bound on the float rounding of the
-// ray and the planes), folded into the origin: near planes use o -+ pad, far ones o +- pad.
-// Which plane of each axis is near depends on the direction's signs, its octant: the
-// traversal is compiled once per octant, so that choice costs nothing per box.
-struct Bvh::BoxRay {
-  // Each value four times over, so that the loop over a node's four boxes reads them as it
-  // reads the boxes (the compiler can then test the four at once).
-  alignas(16) float inv[3][4];
-  alignas(16) float o_near[3][4];
-  alignas(16) float o_far[3][4];
-  float pad;
-  int octant;  // bit k set: direction k negative
-};
-
 namespace {
-
-Bvh::BoxRay make_box_ray(const Ray& r, float scene_scale) {
-  Bvh::BoxRay b;
-  const double size = std::max({std::abs(r.origin.x), std::abs(r.origin.y), std::abs(r.origin.z)});
-  b.pad = 1e-6f * (static_cast<float>(size) + scene_scale) + 1e-30f;
-  b.octant = 0;
-  for (int k = 0; k < 3; ++k) {
-    float d = static_cast<float>(r.direction[k]);
-    if (std::abs(d) < 1e-20f) d = std::copysign(1e-20f, d);
-    const float inv = 1.0f / d;
-    const float o = static_cast<float>(r.origin[k]);
-    const bool neg = std::signbit(d);
-    for (int i = 0; i < 4; ++i) {
-      b.inv[k][i] = inv;
-      b.o_near[k][i] = neg ? o - b.pad : o + b.pad;
-      b.o_far[k][i] = neg ? o + b.pad : o - b.pad;
-    }
-    b.octant |= neg << k;
-  }
-  return b;
-}
-
-// The slab test of the ray against the four boxes of a node, written as a loop over the four
-// (the compiler may run the four at once): which ones it meets before `limit` (bit i for
-// box i) and their entry distances.
-// Not inlined on purpose: GCC 12 turns the loop into SSE instructions only in a function of
-// its own (inlined into the traversal, it stays scalar and the traversal is 10 % slower).
-template <int kOctant>
-__attribute__((noinline)) unsigned slab4(const Bvh::Node4& n, const Bvh::BoxRay& r, float limit,
-                                         float* __restrict t_entry) {
-  constexpr bool nx = kOctant & 1, ny = kOctant & 2, nz = kOctant & 4;
-  const float* near_x = nx ? n.hi_x : n.lo_x;
-  const float* far_x = nx ? n.lo_x : n.hi_x;
-  const float* near_y = ny ? n.hi_y : n.lo_y;
-  const float* far_y = ny ? n.lo_y : n.hi_y;
-  const float* near_z = nz ? n.hi_z : n.lo_z;
-  const float* far_z = nz ? n.lo_z : n.hi_z;
-  float t_exit[4];
-  for (int i = 0; i < 4; ++i) {
-    const float tx0 = (near_x[i] - r.o_near[0][i]) * r.inv[0][i];
-    const float ty0 = (near_y[i] - r.o_near[1][i]) * r.inv[1][i];
-    const float tz0 = (near_z[i] - r.o_near[2][i]) * r.inv[2][i];
-    const float tx1 = (far_x[i] - r.o_far[0][i]) * r.inv[0][i];
-    const float ty1 = (far_y[i] - r.o_far[1][i]) * r.inv[1][i];
-    const float tz1 = (far_z[i] - r.o_far[2][i]) * r.inv[2][i];
-    t_entry[i] = std::max(std::max(tx0, ty0), std::max(tz0, 0.0f));
-    t_exit[i] = std::min(std::min(tx1, ty1), std::min(tz1, limit));
-  }
-  unsigned mask = 0;
-  for (int i = 0; i < 4; ++i) mask |= unsigned(t_entry[i] <= t_exit[i]) << i;
-  return mask;
-}
 
 // The float distance beyond which no box can hold a hit nearer than `t` (a double).
 inline float box_limit(double t, float pad) {
@@ -664,36 +612,24 @@ inline float box_limit(double t, float pad) {
   return static_cast<float>(t) * (1.0f + 1e-6f) + 2.0f * pad;
 }
 
-// Steps 1 and 2 of the engine's frame test (geometry/triangle_frame.cpp), inline: the x row,
-// then the y row, rejecting a triangle wholly on one side. Survivors go to the engine's
-// intersect_triangle_in_frame with the same transformed corners intersect_triangle_frame
-// would give it, so the result is bit for bit the engine's.
-struct FrameRows {
-  double m[12];
-  explicit FrameRows(const Frame& f) {
-    for (int i = 0; i < 12; ++i) m[i] = f.elements()[i];
-  }
-  double row(int r, const Vec3& p) const {
-    return m[r * 4 + 0] * p.x + m[r * 4 + 1] * p.y + m[r * 4 + 2] * p.z + m[r * 4 + 3];
-  }
-};
-
-inline bool all_one_side(double p, double q, double r) {
-  return (p > 0.0 && q > 0.0 && r > 0.0) || (p < 0.0 && q < 0.0 && r < 0.0);
-}
-
-inline std::optional<TriangleHit> frame_test(const FrameRows& f, const Bvh::Tri& t) {
-  const double ax = f.row(0, t.a), bx = f.row(0, t.b), cx = f.row(0, t.c);
-  if (all_one_side(ax, bx, cx)) return std::nullopt;
-  const double ay = f.row(1, t.a), by = f.row(1, t.b), cy = f.row(1, t.c);
-  if (all_one_side(ay, by, cy)) return std::nullopt;
-  return intersect_triangle_in_frame({ax, ay, f.row(2, t.a)}, {bx, by, f.row(2, t.b)},
-                                     {cx, cy, f.row(2, t.c)});
+// Steps 3 to 5 of the engine's frame test on a candidate (accel/bvh_leaves.hpp has rejected
+// the others): the engine's intersect_triangle_in_frame on the same transformed corners
+// intersect_triangle_frame would give it, so the result is bit for bit the engine's.
+inline std::optional<TriangleHit> exact_test(const FrameRows& f, const Bvh::Tri& t) {
+  auto corner = [&](int k) {
+    Vec3 p;
+    for (int r = 0; r < 3; ++r) {
+      const double* m = f.m + 4 * r;
+      p[r] = m[0] * t.x[k] + m[1] * t.y[k] + m[2] * t.z[k] + m[3];
+    }
+    return p;
+  };
+  return intersect_triangle_in_frame(corner(0), corner(1), corner(2));
 }
 
 }  // namespace
 
-template <int kOctant, bool kOrdered, class OnHit>
+template <int kOctant, bool kOrdered, bool kAvx2, class OnHit>
 void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max,
                           TraversalCounts& counts, OnHit& on_hit) const {
   const FrameRows frame(query.frame);
@@ -711,9 +647,14 @@ void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max,
   uint32_t current = 0;
   for (;;) {
     if (!(current & kLeafBit)) {
-      const Node4& n = nodes_[current];
-      float t[4];
-      unsigned mask = slab4<kOctant>(n, r, limit, t);
+      const Node& n = nodes_[current];
+      alignas(32) float t[kWidth];
+      // Only the slots in use: an unused one's empty box is met by no ordinary ray, but a ray
+      // whose float origin is infinite (coordinates past the float range) gives NaN there,
+      // which the AVX max/min pass over; the slot's child 0 would be the root again.
+      unsigned mask =
+          (kAvx2 ? slab8_avx2<kOctant>(n, r, limit, t) : slab8_sse<kOctant>(n, r, limit, t)) &
+          ((1u << n.used) - 1);
       visited += n.used;
       if (mask != 0) {
         // The children met, nearest first: the nearest becomes current, the others are
@@ -743,7 +684,7 @@ void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max,
           current = n.child[near];
           continue;
         }
-        Entry hit[4] = {{n.child[i0], t[i0]}, {n.child[i1], t[i1]}};
+        Entry hit[kWidth] = {{n.child[i0], t[i0]}, {n.child[i1], t[i1]}};
         int k = 2;
         if (hit[1].t < hit[0].t) std::swap(hit[0], hit[1]);
         while (mask) {
@@ -763,8 +704,12 @@ void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max,
       const uint32_t count = (current & kCountMask) + 1;
       const uint32_t end = first + count;
       tested += count;
-      for (uint32_t i = first; i < end; ++i) {
-        if (auto h = frame_test(frame, tris_[i])) {
+      uint32_t live = kAvx2 ? leaf_candidates_avx2(frame, &tris_[first], count)
+                            : leaf_candidates_scalar(frame, &tris_[first], count);
+      while (live) {
+        const uint32_t i = first + __builtin_ctz(live);
+        live &= live - 1;
+        if (auto h = exact_test(frame, tris_[i])) {
           if (!on_hit(i, *h, limit_d)) {
             counts.nodes += visited;
             counts.triangles += tested - (end - i - 1);
@@ -795,23 +740,31 @@ void Bvh::traverse(const RayQuery& query, double t_max, TraversalCounts& counts,
                    OnHit&& on_hit) const {
   if (nodes_.empty()) return;
   const BoxRay r = make_box_ray(query.ray, scene_scale_);
+  if (isa_ == BvhIsa::avx2) return traverse_isa<true, kOrdered>(query, r, t_max, counts, on_hit);
+  return traverse_isa<false, kOrdered>(query, r, t_max, counts, on_hit);
+}
+
+// One instance of the traversal per octant and per instruction set, chosen once per ray.
+template <bool kAvx2, bool kOrdered, class OnHit>
+void Bvh::traverse_isa(const RayQuery& query, const BoxRay& r, double t_max,
+                       TraversalCounts& counts, OnHit& on_hit) const {
   switch (r.octant) {
     case 0:
-      return traverse_octant<0, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<0, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     case 1:
-      return traverse_octant<1, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<1, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     case 2:
-      return traverse_octant<2, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<2, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     case 3:
-      return traverse_octant<3, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<3, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     case 4:
-      return traverse_octant<4, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<4, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     case 5:
-      return traverse_octant<5, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<5, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     case 6:
-      return traverse_octant<6, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<6, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
     default:
-      return traverse_octant<7, kOrdered>(query, r, t_max, counts, on_hit);
+      return traverse_octant<7, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);
   }
 }
 

@@ -8,17 +8,20 @@
 // through a child's), N the triangle counts; a node becomes a leaf when no split is cheaper
 // than testing its triangles.
 //
-// The binary tree is then collapsed into a 4-wide one: a node keeps replacing its widest
-// interior child by that child's two children until it has four, so a ray visits about half
-// as many nodes, and each visit tests four boxes in one plain loop over arrays (which the
-// compiler turns into SSE instructions on its own; the code has no intrinsics).
+// The binary tree is then collapsed into an 8-wide one: a node keeps replacing its widest
+// interior child by that child's two children until it has eight, so a ray visits about a
+// third as many nodes, and each visit tests eight boxes at once: with AVX2 instructions when
+// the processor has them, chosen at run time (accel/bvh_boxes.hpp; the build uses no -march),
+// or with a loop the compiler turns into SSE.
 //
 // Layout, for speed with one ray at a time:
-//   - 128-byte nodes, 64-byte aligned: the four children's boxes in float (rounded outwards),
-//     as six arrays of four, then the four child references (a node, or a leaf's run of
+//   - 256-byte nodes, 64-byte aligned: the eight children's boxes in float (rounded outwards),
+//     as six arrays of eight, then the eight child references (a node, or a leaf's run of
 //     triangles packed with its count);
-//   - the triangles' corners copied in leaf order, in double, so a leaf is one contiguous run
-//     and no index is followed until a hit is found.
+//   - the triangles' corners copied in leaf order, in double, by coordinate (Tri), so a leaf
+//     is one contiguous run, no index is followed until a hit is found, and the first steps
+//     of the triangle test transform a triangle's three corners in one AVX2 instruction per
+//     term (accel/bvh_leaves.hpp).
 // Traversal: one ray, a stack; the near and far slab planes of each axis are chosen once per
 // ray from the signs of its direction (the traversal is compiled once per octant); the
 // children a ray meets are entered nearest first, the others pushed with their entry
@@ -32,7 +35,8 @@
 //
 // Exactness: the boxes only decide which triangles are tested, and they are conservative
 // (rounded outwards, and widened per ray by a bound on the float error). Each triangle is
-// tested with the engine's own double-precision test in the ray's frame (SPEC 3,
+// tested with the engine's own double-precision test in the ray's frame, its first two steps
+// in AVX2 on the same double arithmetic, the same bits (SPEC 3,
 // geometry/triangle_frame.hpp), on the same corners in the same order as brute force, so the
 // BVH returns exactly what brute force returns (same triangle, same distance bits, the lower
 // index of two at equal distance) and inherits the test's tie rule: no cracks at shared edges.
@@ -93,8 +97,8 @@ struct UninitialisedAllocator : std::allocator<T> {
 };
 
 struct BvhStats {
-  size_t nodes = 0, leaves = 0;  // 4-wide nodes; leaves (runs of triangles)
-  int depth = 0;                 // levels of 4-wide nodes below the root
+  size_t nodes = 0, leaves = 0;  // 8-wide nodes; leaves (runs of triangles)
+  int depth = 0;                 // levels of 8-wide nodes below the root
   double build_seconds = 0.0;
   size_t bytes = 0;         // nodes + triangle copies + index
   size_t largest_leaf = 0;  // triangles in the fullest leaf
@@ -102,28 +106,45 @@ struct BvhStats {
   int build_threads = 1;  // threads the build used
 };
 
+// The instructions a BVH tests its boxes with (accel/bvh_boxes.hpp). Both give the same
+// answers and visit the same nodes; only the speed differs.
+enum class BvhIsa : uint8_t {
+  sse,   // the fallback, on every x86-64 (and the plain loop on any other processor)
+  avx2,  // eight boxes per instruction
+};
+const char* bvh_isa_name(BvhIsa isa);
+// The fastest this processor runs, unless the environment variable RAYSTEP_ISA says "sse"
+// (to test or measure the fallback on a machine that has AVX2).
+BvhIsa pick_bvh_isa();
+
+struct BoxRay;  // the ray as the boxes see it (accel/bvh_boxes.hpp)
+
 class Bvh final : public Accelerator {
  public:
   // Coordinates up to this size give exactly brute force's answers (see "Range" above).
   static constexpr double kExactRange = 1e30;
 
-  // Four children per node, their boxes side by side (structure of arrays), so one visit
-  // tests four boxes in one loop. A child is an interior node (count 0: child is its index
-  // in nodes()) or a leaf (child is its first triangle in leaf order, count how many); an
-  // unused slot has an empty box (lo = +inf, hi = -inf) that no ray meets.
-  struct alignas(64) Node4 {
-    float lo_x[4], hi_x[4], lo_y[4], hi_y[4], lo_z[4], hi_z[4];
-    uint32_t child[4];  // a node's index, or a leaf: 1 << 31 | first triangle << 4 | (count - 1)
-    uint8_t used;       // slots in use, 1 to 4
+  static constexpr int kWidth = 8;  // children per node
+  // Eight children per node, their boxes side by side (structure of arrays), so one visit
+  // tests eight boxes in one instruction. A child is an interior node (count 0: child is its
+  // index in nodes()) or a leaf (child is its first triangle in leaf order, count how many);
+  // an unused slot has an empty box (lo = +inf, hi = -inf) that no ray meets.
+  struct alignas(64) Node {
+    float lo_x[kWidth], hi_x[kWidth], lo_y[kWidth], hi_y[kWidth], lo_z[kWidth], hi_z[kWidth];
+    uint32_t child[kWidth];  // a node's index, or a leaf: 1 << 31 | first << 4 | (count - 1)
+    uint8_t used;            // slots in use, 1 to kWidth
   };
-  struct BoxRay;  // the ray as the boxes see it (bvh.cpp)
-  struct Tri {
-    Vec3 a, b, c;  // the scene's corners, in the scene's order
+  // A triangle's corners (the scene's, in the scene's order) by coordinate: x[0..2] are the x
+  // of corners a, b, c, and x[3] repeats a's, so that four lanes of AVX2 hold one coordinate
+  // of the three corners (accel/bvh_leaves.hpp).
+  struct alignas(32) Tri {
+    double x[4], y[4], z[4];
   };
 
   // threads: 0 = as many as TBB gives (the build's top levels split in parallel), 1 = serial.
-  // The tree is the same whatever the number of threads.
-  explicit Bvh(const Scene& scene, int threads = 0);
+  // The tree is the same whatever the number of threads. isa: the box test's instructions
+  // (AVX2 asked for on a processor without it gives the fallback).
+  explicit Bvh(const Scene& scene, int threads = 0, BvhIsa isa = pick_bvh_isa());
 
   std::string name() const override { return accel_name(AccelKind::bvh); }
   std::optional<TriangleTest> triangle_test() const override { return TriangleTest::frame; }
@@ -133,7 +154,8 @@ class Bvh final : public Accelerator {
                 TraversalCounts& counts, TraversalObserver* observer) const override;
 
   const BvhStats& stats() const { return stats_; }
-  using NodeArray = std::vector<Node4, AlignedAllocator<Node4, 64>>;
+  BvhIsa isa() const { return isa_; }
+  using NodeArray = std::vector<Node, AlignedAllocator<Node, 64>>;
   // nodes()[0] is the root.
   const NodeArray& nodes() const { return nodes_; }
   // Leaf order -> scene triangle.
@@ -145,7 +167,10 @@ class Bvh final : public Accelerator {
   void build(const Scene& scene, int threads);
   template <bool kOrdered, class OnHit>
   void traverse(const RayQuery& query, double t_max, TraversalCounts& counts, OnHit&& on_hit) const;
-  template <int kOctant, bool kOrdered, class OnHit>
+  template <bool kAvx2, bool kOrdered, class OnHit>
+  void traverse_isa(const RayQuery& query, const BoxRay& ray, double t_max, TraversalCounts& counts,
+                    OnHit& on_hit) const;
+  template <int kOctant, bool kOrdered, bool kAvx2, class OnHit>
   void traverse_octant(const RayQuery& query, const BoxRay& ray, double t_max,
                        TraversalCounts& counts, OnHit& on_hit) const;
 
@@ -153,6 +178,7 @@ class Bvh final : public Accelerator {
   std::vector<Tri, UninitialisedAllocator<Tri>> tris_;
   std::vector<uint32_t, UninitialisedAllocator<uint32_t>> index_;  // leaf order -> scene triangle
   float scene_scale_ = 0.0f;  // the largest |coordinate| of the scene (for the error bound)
+  BvhIsa isa_ = BvhIsa::sse;
   BvhStats stats_;
 };
 

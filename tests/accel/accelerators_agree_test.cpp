@@ -514,7 +514,7 @@ TEST(accelerators_agree, bvh_structure) {
         for (uint32_t t : tris) ++seen[t];
       }
     }
-    for (int i = n.used; i < 4; ++i)
+    for (int i = n.used; i < Bvh::kWidth; ++i)
       EXPECT_GT(n.lo_x[i], n.hi_x[i]) << "an unused slot must be empty";
   }
   EXPECT_EQ(leaves, bvh.stats().leaves);
