@@ -207,18 +207,26 @@ Scene build_scene(const SceneDescription& d, std::vector<std::string>* warnings)
     object.dispersion = od.dispersion ? make_dispersion(od) : no_dispersion(refraction_index);
     object.first_triangle = static_cast<uint32_t>(scene.triangles.size());
     const auto base = static_cast<uint32_t>(scene.vertices.size());
-    scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    // The first mesh's vertices are moved, not copied: a big mesh is not held twice.
+    if (scene.vertices.empty())
+      scene.vertices = std::move(mesh.vertices);
+    else
+      scene.vertices.insert(scene.vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    std::vector<Vertex>().swap(mesh.vertices);
     if (!mesh.vertex_colors.empty()) {
       // The objects before this one, without colours, are white (shading/vertex_color.hpp).
       scene.vertex_colors.resize(base, VertexColor(1.0f));
       scene.vertex_colors.insert(scene.vertex_colors.end(), mesh.vertex_colors.begin(),
                                  mesh.vertex_colors.end());
     }
+    if (scene.triangles.capacity() < scene.triangles.size() + mesh.triangles.size())
+      scene.triangles.reserve(
+          std::max(scene.triangles.size() + mesh.triangles.size(), 2 * scene.triangles.size()));
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       const auto& tri = mesh.triangles[t];
-      const Vec3& a = mesh.vertices[tri[0]].position;
-      const Vec3& b = mesh.vertices[tri[1]].position;
-      const Vec3& c = mesh.vertices[tri[2]].position;
+      const Vec3& a = scene.vertices[base + tri[0]].position;
+      const Vec3& b = scene.vertices[base + tri[1]].position;
+      const Vec3& c = scene.vertices[base + tri[2]].position;
       // Zero area: the cross product vanishes against the size of the triangle. Such a
       // triangle can never be hit (Nz = 0 for every ray) and has no normal: drop it.
       const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});

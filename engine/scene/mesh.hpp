@@ -43,4 +43,14 @@ struct Mesh {
 // Large triangles thus weigh more than slivers, which keeps normals stable on irregular meshes.
 void compute_area_weighted_normals(Mesh& mesh);
 
+// Joins vertices that are equal in every value (position, normal and uv to the bit, and colour
+// when the mesh has colours), keeping the first of each in its place and renumbering the
+// triangles: the mesh then shares the corners a file wrote more than once (an STL-like PLY,
+// an OBJ that repeats its positions). In place, with a table of 12 bytes a vertex.
+void join_identical_vertices(Mesh& mesh);
+
+// A file's normals may be of any length, or zero: made unit here, and if any is zero or not
+// finite, has_normals becomes false, so that the scene builder computes them all instead.
+void normalise_file_normals(Mesh& mesh);
+
 }  // namespace raystep

@@ -22,6 +22,8 @@
 #include "core/input_file.hpp"
 #include "scene/limits.hpp"
 #include "scene/mesh_file_check.hpp"
+#include "scene/obj_reader.hpp"
+#include "scene/ply_reader.hpp"
 #include "scene/sandbox.hpp"
 
 namespace raystep {
@@ -471,18 +473,7 @@ ImportedMesh import_opened_mesh(const InputFile& file, int64_t max_triangles,
   }
   if (mesh.triangles.empty()) throw InputError(path, "", "a mesh with triangles", "none");
   mesh.has_normals = all_have_normals;
-  if (mesh.has_normals) {
-    // A file's normals may be of any length, or zero; zero ones mean "compute them instead".
-    bool usable = true;
-    for (auto& v : mesh.vertices) {
-      const double len = glm::length(v.normal);
-      if (!(len > 0.0) || !std::isfinite(len))
-        usable = false;
-      else
-        v.normal /= len;
-    }
-    mesh.has_normals = usable;
-  }
+  normalise_file_normals(mesh);
   // The notes of map_file_material may repeat: one of each kind is enough.
   std::vector<std::string> once;
   for (auto& n : imported.unmapped) {
@@ -492,19 +483,70 @@ ImportedMesh import_opened_mesh(const InputFile& file, int64_t max_triangles,
   return imported;
 }
 
+// ---- raystep's own readers: PLY, and OBJ when its materials are not wanted -----------------
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Whether raystep's own reader reads this file: a .ply always (it has no materials, only
+// vertex colours, which the reader reads), a .obj when only its geometry is wanted (its MTL
+// materials, textures and vertex colours are assimp's to read).
+bool own_reader_reads(const std::string& path, MeshSurfaces surfaces) {
+  const std::string ext = lower_extension(path);
+  return ext == ".ply" || (ext == ".obj" && surfaces == MeshSurfaces::ignored);
+}
+
+ImportedMesh read_with_own_reader(const InputFile& file, int64_t max_triangles,
+                                  MeshSurfaces surfaces) {
+  ImportedMesh imported;
+  const bool with_surfaces = surfaces == MeshSurfaces::imported;
+  if (lower_extension(file.path()) == ".ply") {
+    imported.mesh = read_ply(file, max_triangles, with_surfaces);
+    if (with_surfaces) {
+      // A PLY says nothing of its surfaces: raystep's default material, white under colours,
+      // without a name, as assimp gives it.
+      FileMaterial none;
+      none.given = false;
+      imported.materials.push_back(map_file_material(none, !imported.mesh.vertex_colors.empty(),
+                                                     file.path(), file_material_place(none.name, 0),
+                                                     &imported.unmapped));
+    }
+  } else {
+    imported.mesh = read_obj(file, max_triangles);
+  }
+  // As assimp's path does: corners equal in every value are one vertex, normals are unit.
+  join_identical_vertices(imported.mesh);
+  normalise_file_normals(imported.mesh);
+  return imported;
+}
+
 }  // namespace
 
-ImportedMesh import_mesh_in_process(const std::string& path, int64_t max_triangles,
-                                    MeshSurfaces surfaces) {
+ImportedMesh import_mesh_with_assimp(const std::string& path, int64_t max_triangles,
+                                     MeshSurfaces surfaces) {
   const InputFile file(path, "a mesh file", limits::kMaxMeshFileBytes);
   check_mesh_file(file, max_triangles);
   return import_opened_mesh(file, max_triangles, surfaces);
 }
 
+ImportedMesh import_mesh_in_process(const std::string& path, int64_t max_triangles,
+                                    MeshSurfaces surfaces) {
+  if (own_reader_reads(path, surfaces)) {
+    const InputFile file(path, "a mesh file", limits::kMaxMeshFileBytes);
+    return read_with_own_reader(file, max_triangles, surfaces);
+  }
+  return import_mesh_with_assimp(path, max_triangles, surfaces);
+}
+
 ImportedMesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds,
                          MeshSurfaces surfaces) {
-  // Opened and checked here, by our own code, before the importer runs in its sandbox.
   const InputFile file(path, "a mesh file", limits::kMaxMeshFileBytes);
+  // Our own readers check every byte they read and run here, with no copy of the mesh.
+  if (own_reader_reads(path, surfaces)) return read_with_own_reader(file, max_triangles, surfaces);
+  // Opened and checked here, by our own code, before the importer runs in its sandbox.
   check_mesh_file(file, max_triangles);
   // assimp reads a big OBJ at some 15 MB/s (measured: 20 M triangles, 650 MB, 45 s on a busy
   // machine), so the time allowed grows with the file: an importer is taken for hung only

@@ -1,8 +1,12 @@
 #pragma once
-// Meshes from files, through assimp: OBJ, PLY, OFF, 3DS, STL and every other format it reads.
-// All meshes of the file are merged into one object; polygons are triangulated, and vertices
-// that repeat (same position, normal and uv, and colour when colours are read) are joined, so
-// the mesh shares its corners.
+// Meshes from files. Which code reads which file:
+//   .ply                        raystep's own reader (scene/ply_reader.hpp), in this process
+//   .obj, geometry only         raystep's own reader (scene/obj_reader.hpp), in this process
+//   .obj with its materials     assimp, in the sandbox (its MTL, textures, vertex colours)
+//   OFF, 3DS, STL, glTF, ...    assimp, in the sandbox
+// Either way, all meshes of the file are merged into one object; polygons are triangulated
+// (fanned, in our readers), and vertices that repeat (same position, normal and uv, and
+// colour when colours are read) are joined, so the mesh shares its corners.
 #include <string>
 
 #include "scene/mesh.hpp"
@@ -14,7 +18,8 @@ namespace raystep {
 // limits::kMaxMeshFileBytes (core/input_file.hpp), cannot be read, holds no triangles or more
 // than `max_triangles`, or has a position, normal or texture coordinate that is not finite or
 // is outside the limits of a scene file (docs/scene-format.md, "Limits"). The counts are
-// checked from the file by our own code before assimp runs (scene/mesh_file_check.hpp).
+// checked from the file by our own code before assimp runs (scene/mesh_file_check.hpp); our
+// own readers check as they read, naming the line (OBJ) or the element and byte (PLY).
 //
 // assimp is run in a child process (scene/sandbox.hpp): on some broken files it loops forever
 // or aborts on an internal assertion (a truncated PLY header, an OFF file whose counts lie),
@@ -33,5 +38,10 @@ ImportedMesh import_mesh(const std::string& path, int64_t max_triangles, int tim
 // The same in this process, with no protection: for tests of the import itself.
 ImportedMesh import_mesh_in_process(const std::string& path, int64_t max_triangles,
                                     MeshSurfaces surfaces = MeshSurfaces::ignored);
+
+// Through assimp, in this process, whatever the format: for tests that compare our own readers
+// with it.
+ImportedMesh import_mesh_with_assimp(const std::string& path, int64_t max_triangles,
+                                     MeshSurfaces surfaces = MeshSurfaces::ignored);
 
 }  // namespace raystep
