@@ -33,7 +33,7 @@ void RayTreeRecorder::end_ray(int ray, const RayResult& r) {
 }
 
 void RayTreeRecorder::sphere_tested(uint32_t node, bool hit) {
-  if (!open_.empty()) tree_.rays[open_.back()].spheres_tested.emplace_back(node, hit);
+  if (!open_.empty()) tree_.rays[open_.back()].spheres_tested.push_back({node, hit});
 }
 
 void RayTreeRecorder::triangles_tested(uint32_t count) {

@@ -3,6 +3,7 @@
 // ray it cast -- primary, reflected, refracted, shadow -- with its frame, hit, coefficients,
 // light terms and the bounding spheres it tested. Written out by ray_tree_json.hpp; drawn by
 // the inspector. Plain data: no JSON here.
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -10,13 +11,24 @@
 
 namespace raystep {
 
+// One bounding sphere a ray tested: the sphere tree's node and whether the ray hit it. A ray
+// at stage hierarchies tests some 150, so a 64x64 region with --aa holds tens of millions:
+// packed in 4 bytes (an id below 2^31, as every index of the file is) rather than the 8 of a
+// pair. Read as a pair is: `.first`, `.second`, `const auto& [id, hit]`.
+struct SphereTest {
+  uint32_t first : 31;  // the node's id
+  bool second : 1;      // hit?
+  friend bool operator==(const SphereTest&, const SphereTest&) = default;
+};
+static_assert(sizeof(SphereTest) == 4);
+
 struct RayNode {
   int id = 0;
   RayStart start;
   std::optional<SurfaceRecord> surface;
   std::optional<SecondaryRecord> secondary;
   std::vector<LightRecord> lights;
-  std::vector<std::pair<uint32_t, bool>> spheres_tested;  // (sphere-tree node, hit?)
+  std::vector<SphereTest> spheres_tested;  // in the order tested
   uint64_t triangles_tested = 0;
   RayResult result;
   std::vector<int> children;  // ids of the rays this one spawned, in the order they were cast

@@ -100,7 +100,8 @@ json node_json(const Scene& scene, const RayNode& n) {
   for (const auto& l : n.lights) lights.push_back(light_json(l));
   j["lights"] = lights;
   json spheres = json::array();
-  for (const auto& [id, hit] : n.spheres_tested) spheres.push_back({id, hit});
+  for (const SphereTest& t : n.spheres_tested)
+    spheres.push_back({uint32_t(t.first), bool(t.second)});
   j["traversal"] = {{"spheres_tested", spheres}, {"triangles_tested", n.triangles_tested}};
   j["color"] = vec(n.result.color);
   j["terms"] = {{"local", vec(n.result.local)},

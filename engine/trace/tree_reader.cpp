@@ -18,7 +18,10 @@ namespace raystep {
 
 namespace {
 
-using json = nlohmann::json;
+// One pixel's values at a time, as the parser builds them: objects kept as a vector of members
+// (ordered_json) rather than a tree of nodes, so a CBOR map of known length takes one
+// allocation instead of one a member, and a ray's twenty-odd members are found as fast by a scan.
+using json = nlohmann::ordered_json;
 
 // The JSON pointer of `target` inside `node` (appended to `out`), found by walking the value:
 // done only for an error message, so that reading a value need not carry its path.
@@ -61,7 +64,9 @@ class Value {
     return p;
   }
 
-  [[noreturn]] void fail(const std::string& expected) const { fail(expected, describe_json(*j_)); }
+  [[noreturn]] void fail(const std::string& expected) const {
+    fail(expected, describe_json(nlohmann::json(*j_)));
+  }
   [[noreturn]] void fail(const std::string& expected, const std::string& found) const {
     const std::string p = pointer();
     throw InputError(where_->file, p.empty() ? "/" : p, expected, found);
@@ -323,7 +328,7 @@ RayNode read_ray(const Value& v, std::array<double, 12>* frame, std::array<Vec3,
     for (size_t i = 0; i + 5 <= bytes.size(); i += 5) {
       uint32_t id = 0;
       for (int k = 0; k < 4; ++k) id |= uint32_t(bytes[i + k]) << (8 * k);
-      n.spheres_tested.emplace_back(id, bytes[i + 4] != 0);
+      n.spheres_tested.push_back({id, bytes[i + 4] != 0});
     }
   }
   if (!tested.raw().is_array() && !tested.raw().is_binary()) tested.fail("an array");
@@ -331,8 +336,8 @@ RayNode read_ray(const Value& v, std::array<double, 12>* frame, std::array<Vec3,
   for (size_t k = 0; tested.raw().is_array() && k < tested.size(); ++k) {
     const Value t = tested.item(k);
     if (!t.raw().is_array() || t.size() != 2) t.fail("a pair [sphere id, hit]");
-    n.spheres_tested.emplace_back(static_cast<uint32_t>(t.item(0).integer(0, kMaxIndex)),
-                                  t.item(1).boolean());
+    n.spheres_tested.push_back(
+        {static_cast<uint32_t>(t.item(0).integer(0, kMaxIndex)), t.item(1).boolean()});
   }
   n.triangles_tested =
       static_cast<uint64_t>(traversal.at("triangles_tested").integer(0, INT64_MAX));
@@ -644,9 +649,9 @@ class PixelByPixel {
     fail_here("a value of the ray-tree schema (numbers, strings, arrays, maps)",
               "a CBOR byte string");
   }
-  bool start_object(std::size_t) {
+  bool start_object(std::size_t length) {
     if (pairs_.active) pairs_.unpack(*this);
-    return open(json::object(), 0);
+    return open(json::object(), length);
   }
   bool start_array(std::size_t length) {
     if (pairs_.active && pairs_.start()) return true;
@@ -726,6 +731,7 @@ class PixelByPixel {
     }
     json* c = place(std::move(container));
     if (c->is_array()) c->get_ref<json::array_t&>().reserve(length <= 64 ? length : 4);
+    if (c->is_object() && length <= 64) c->get_ref<json::object_t&>().reserve(length);
     stack_.push_back(c);
     return true;
   }

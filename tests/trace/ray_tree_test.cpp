@@ -100,6 +100,27 @@ INSTANTIATE_TEST_SUITE_P(trace, RayTreeStages,
                                                               Stage::hierarchies),
                                             ::testing::Bool()));
 
+TEST(trace_recorder, keeps_each_sphere_test_in_four_bytes_with_its_id_and_hit) {
+  // The largest id the file format allows (every index is below 2^31) and both answers.
+  RayTreeRecorder recorder;
+  RayStart start;
+  recorder.begin_ray(start);
+  recorder.sphere_tested(0x7fffffffu, true);
+  recorder.sphere_tested(0, false);
+  recorder.sphere_tested(12345, true);
+  const RayTree tree = recorder.take();
+  const auto& tested = tree.root().spheres_tested;
+  ASSERT_EQ(tested.size(), 3u);
+  EXPECT_EQ(tested[0].first, 0x7fffffffu);
+  EXPECT_TRUE(tested[0].second);
+  EXPECT_EQ(tested[1].first, 0u);
+  EXPECT_FALSE(tested[1].second);
+  EXPECT_EQ(tested[2].first, 12345u);
+  EXPECT_TRUE(tested[2].second);
+  EXPECT_EQ(sizeof(tested[0]), 4u);
+  EXPECT_NE(tested[0], tested[2]);
+}
+
 TEST(trace_recorder, records_every_kind_of_ray_and_the_spheres_tested) {
   RenderOptions options;
   options.stage = Stage::hierarchies;
