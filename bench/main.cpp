@@ -1,6 +1,7 @@
 // raystep-bench: the speed benchmarks (bench/README.md). bench/run.sh is the usual way in.
 //   raystep-bench throughput  [--out DIR] [--quick]
 //   raystep-bench render      [--out DIR] [--quick] [--raystep PATH] [--exporter PATH]
+//   raystep-bench compare     [--out DIR] [--quick]   raystep, POV-Ray and Tachyon side by side
 //   raystep-bench experiments [--out DIR] [--quick] [--only 1|2|3]
 //   raystep-bench plug-ins    [--out DIR] [--quick]   what the student build's plug-in points cost
 //   raystep raystep-bench tree SCENE.json   the sphere tree of a scene, level by level (lesson 7)
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "throughput") return run_throughput(o);
     if (command == "render") return run_render(o);
+    if (command == "compare") return run_compare(o);
     if (command == "experiments") return run_experiments(o);
     if (command == "plug-ins") return run_plug_in_overhead(o);
   } catch (const std::exception& e) {
@@ -73,6 +75,6 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cerr << "unknown benchmark '" << command
-            << "' (throughput, render, experiments, plug-ins)\n";
+            << "' (throughput, render, compare, experiments, plug-ins)\n";
   return 2;
 }

@@ -25,6 +25,7 @@
 #include <set>
 #include <string>
 
+#include "object_vertices.hpp"
 #include "scene/build.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_json.hpp"
@@ -75,15 +76,7 @@ void write_object(std::ostream& out, const Scene& scene, const Object& object,
                   const std::map<int, std::string>& images) {
   if (object.triangle_count == 0) return;
   // The object's vertices, renumbered from 0.
-  std::map<uint32_t, uint32_t> local;
-  std::vector<uint32_t> order;
-  std::set<uint32_t> materials;
-  for (uint32_t t = object.first_triangle; t < object.first_triangle + object.triangle_count; ++t) {
-    for (uint32_t v : scene.triangles[t].v) {
-      if (local.emplace(v, uint32_t(order.size())).second) order.push_back(v);
-    }
-    materials.insert(scene.triangles[t].material);
-  }
+  auto [order, local, materials] = bench::object_vertices(scene, object);
   std::map<uint32_t, uint32_t> material_slot;
   for (uint32_t m : materials) material_slot.emplace(m, uint32_t(material_slot.size()));
   const Material& first = scene.materials[*materials.begin()];

@@ -5,6 +5,10 @@
 #   bench/run.sh render          the showcase against POV-Ray, and 2 threads against 1
 #   bench/run.sh experiments     the three experiments of coursework §9, with plots
 #   bench/run.sh tree-open       a 64x64 ray tree as JSON and CBOR, opened by the inspector
+#   bench/run.sh compare         raystep, POV-Ray and Tachyon side by side, 70 k to 3.3 M
+#                                triangles (about 15 minutes; not part of "all")
+#   bench/run.sh --refresh-docs compare
+#                                also copies its plot and pictures into docs/images/
 #   bench/run.sh --refresh-lessons [experiments|all]
 #                                also copies the three plots into lessons/07-hierarchies/
 # Each writes CSV files under bench/results/, prints a short summary and records its figures
@@ -19,20 +23,26 @@ cd "$(dirname "$0")/.."
 build=${RAYSTEP_BUILD:-build}
 results=bench/results
 refresh_lessons=0
+refresh_docs=0
 what=all
 for arg in "$@"; do
   case "$arg" in
     --refresh-lessons) refresh_lessons=1 ;;
-    all | throughput | render | experiments | tree-open) what=$arg ;;
-    *) echo "usage: bench/run.sh [--refresh-lessons] [throughput|render|experiments|tree-open]" >&2; exit 2 ;;
+    --refresh-docs) refresh_docs=1 ;;
+    all | throughput | render | experiments | tree-open | compare) what=$arg ;;
+    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare]" >&2; exit 2 ;;
   esac
 done
 if [ "$refresh_lessons" = 1 ] && [ "$what" != all ] && [ "$what" != experiments ]; then
   echo "bench/run.sh: --refresh-lessons needs the experiments (bench/run.sh --refresh-lessons experiments)" >&2
   exit 2
 fi
-if [ "$refresh_lessons" = 1 ] && [ "${RAYSTEP_BENCH_QUICK:-0}" = 1 ]; then
-  echo "bench/run.sh: a quick run's figures mean nothing; it does not refresh the lesson's plots" >&2
+if [ "$refresh_docs" = 1 ] && [ "$what" != compare ]; then
+  echo "bench/run.sh: --refresh-docs goes with compare (bench/run.sh --refresh-docs compare)" >&2
+  exit 2
+fi
+if { [ "$refresh_lessons" = 1 ] || [ "$refresh_docs" = 1 ]; } && [ "${RAYSTEP_BENCH_QUICK:-0}" = 1 ]; then
+  echo "bench/run.sh: a quick run's figures mean nothing; it refreshes no lesson's plots and no docs' figures" >&2
   exit 2
 fi
 
@@ -43,6 +53,7 @@ if [ ! -f "$build/build.ninja" ]; then
   fi
 fi
 targets=(raystep raystep-bench raystep-pov-export)
+if [ "$what" = compare ]; then targets+=(raystep-tachyon-export); fi
 if [ "$what" = all ] || [ "$what" = tree-open ]; then targets+=(raystep-inspect); fi
 cmake --build "$build" --target "${targets[@]}" >/dev/null
 bench="$build/bin/raystep-bench"
@@ -78,5 +89,23 @@ if [ "$what" = all ] || [ "$what" = experiments ]; then
 fi
 if [ "$what" = all ] || [ "$what" = tree-open ]; then
   RAYSTEP_BUILD="$build" bench/tree_open.sh "${quick[@]}"
+fi
+if [ "$what" = compare ]; then
+  run compare
+  if command -v gnuplot >/dev/null; then
+    gnuplot -e "dir='$results'" bench/compare.gp
+    echo "  plot: $results/compare.png"
+  else
+    echo "  gnuplot is not installed: no plot (apt-get install gnuplot-nox)"
+  fi
+  # docs/experiments.md shows the plot and two of the pictures: copied by this script when
+  # asked, never by hand, so that the figures in the docs are the ones a run produced.
+  if [ "$refresh_docs" = 1 ]; then
+    cp "$results/compare.png" docs/images/compare.png
+    for s in showcase bunny-1.1M; do
+      cp "$results/compare/$s-side-by-side.png" "docs/images/compare-$s.png"
+    done
+    echo "  copied to docs/images/ (--refresh-docs); paste $results/compare.md into docs/experiments.md"
+  fi
 fi
 echo "bench/run.sh: done in $(( $(date +%s) - start )) s; figures in $results/summary.json"
