@@ -24,6 +24,7 @@
 #include "display.hpp"
 #include "export_vtp.hpp"
 #include "scene_link.hpp"
+#include "stage_timing.hpp"
 #include "trace/tree_reader.hpp"
 #include "tree_compare.hpp"
 #include "view.hpp"
@@ -130,7 +131,9 @@ int run(const Args& a) {
   // Every option's text first, before the files are read or a display is needed.
   std::vector<std::pair<double, double>> clicks;
   for (const auto& c : a.click_at) clicks.push_back(parse_point("--click-at", c));
+  StageTiming timing;  // RAYSTEP_INSPECT_TIMING=1 prints each stage's time and memory
   TreeFile tree = read_tree_file(a.tree);
+  timing.done("read tree");
   if (a.pixel_index < 0 || a.pixel_index >= static_cast<int>(tree.pixels.size())) {
     throw InputError(
         "command line", "--pixel-index",
@@ -172,6 +175,7 @@ int run(const Args& a) {
   Scene scene = load_scene_for(tree, scene_path, &warnings);
   for (const auto& message : warnings) std::cerr << "warning: " << message << "\n";
   PixelTracer tracer(scene, tree);
+  timing.done("load scene");
 
   int pixel_index = a.pixel_index;
   if (!a.trace_pixel.empty()) {
@@ -231,10 +235,12 @@ int run(const Args& a) {
   }
 
   if (image.width() == 0 && !a.no_image) image = tracer.preview(480);
+  timing.done("preview");
   o.show_image = image.width() > 0;
   o.offscreen = headless;
 
   InspectorWindow window(tree, scene, tracer, image, pixel_index, o);
+  timing.done("build view");
   if (headless) {
     for (const auto& k : a.press) window.press(k);
     for (const auto& [x, y] : clicks) std::cout << window.click(x, y) << "\n";
@@ -244,9 +250,14 @@ int run(const Args& a) {
     if (a.print_screen) std::cout << window.describe_screen();
     if (!a.screenshot.empty()) {
       window.screenshot(a.screenshot);
+      timing.done("first frame");
       std::cout << "wrote " << a.screenshot << "\n";
     }
-    return 0;
+    // Done: the system takes the memory back at once, where freeing a big tree's rays and
+    // VTK's objects one by one took seconds. Nothing is left to write but what is buffered.
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(0);
   }
   window.run();
   return 0;

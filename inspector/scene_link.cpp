@@ -172,6 +172,9 @@ Image PixelTracer::preview(int max_width) {
   ensure_ready();
   const bool fast = options_.accel == AccelKind::bvh || options_.accel == AccelKind::embree;
   RenderOptions preview_options = options_;
+  // A thumbnail at most 480 pixels wide: four samples a pixel (--aa) would quadruple its cost
+  // for a difference too small to see at that size.
+  preview_options.antialias = false;
   if (!fast) {
     preview_options.accel = AccelKind::bvh;
     if (!preview_accel_) preview_accel_ = make_accelerator(scene_, preview_options);

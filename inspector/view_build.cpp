@@ -152,8 +152,11 @@ void InspectorWindow::Impl::build() {
   main->SetBackground2(palette::kBackgroundTop.r, palette::kBackgroundTop.g,
                        palette::kBackgroundTop.b);
   main->GradientBackgroundOn();
+  // Three layers of translucency are what the view has where it matters (a ray inside a
+  // glass ball, inside its bounding sphere, seen through the floor): the screenshots of 3 and
+  // of 6 peels are alike, and each peel is a whole pass of Mesa's software renderer.
   main->SetUseDepthPeeling(1);
-  main->SetMaximumNumberOfPeels(6);
+  main->SetMaximumNumberOfPeels(3);
   main->SetOcclusionRatio(0.05);
   main->UseFXAAOn();
 

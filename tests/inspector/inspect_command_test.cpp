@@ -194,6 +194,39 @@ TEST(InspectCommand, DefaultScreenshotIsNotBlank) {
   EXPECT_GT(gold, 8) << "no primary-ray colour in " << shot;
 }
 
+TEST(InspectCommand, TimingSwitchPrintsEachStageInOrderAndIsSilentWithoutIt) {
+  REQUIRE_DISPLAY();
+  const Known& k = known();
+  const std::string shot = k.dir + "/timed.png";
+  const auto r = run_command("RAYSTEP_INSPECT_TIMING=1 " + display_prefix() + inspect() + " " +
+                             sh_quote(k.tree) + " --size 400x300 --screenshot " + sh_quote(shot));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(shot));
+  // "timing: read tree     0.020 s (since start  0.020 s), peak RSS 33 MB"
+  const std::regex line(R"(timing: (\w[\w ]*\w) +([0-9.]+) s \(since start +([0-9.]+) s\), )"
+                        R"(peak RSS ([0-9]+) MB)");
+  std::vector<std::string> stages;
+  double since = 0;
+  long peak = 0;
+  for (auto it = std::sregex_iterator(r.output.begin(), r.output.end(), line);
+       it != std::sregex_iterator(); ++it) {
+    stages.push_back((*it)[1]);
+    // Time and the peak memory only grow from one stage to the next.
+    EXPECT_GE(std::stod((*it)[3]) + 1e-3, since) << (*it)[0];
+    EXPECT_GE(std::stol((*it)[4]), peak) << (*it)[0];
+    since = std::stod((*it)[3]);
+    peak = std::stol((*it)[4]);
+  }
+  const std::vector<std::string> expected = {"read tree", "load scene", "preview", "build view",
+                                             "first frame"};
+  EXPECT_EQ(stages, expected) << r.output;
+  EXPECT_GT(peak, 0);
+  const auto quiet = inspect_run(sh_quote(k.tree) + " --size 400x300 --screenshot " +
+                                 sh_quote(k.dir + "/untimed.png"));
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("timing:"), std::string::npos) << quiet.output;
+}
+
 TEST(InspectCommand, ClickAtASegmentsProjectedPositionSelectsItsRay) {
   REQUIRE_DISPLAY();
   const Known& k = known();
