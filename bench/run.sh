@@ -7,6 +7,9 @@
 #   bench/run.sh tree-open       a 64x64 ray tree as JSON and CBOR, opened by the inspector
 #   bench/run.sh compare         raystep, POV-Ray and Tachyon side by side, 70 k to 3.3 M
 #                                triangles (about 15 minutes; not part of "all")
+#   bench/run.sh import          binary PLY and OBJ meshes of 70 k to 3 M triangles: import
+#                                rate, whole 800x600 render, peak memory (bench/import.sh;
+#                                about 3 minutes; not part of "all")
 #   bench/run.sh --refresh-docs compare
 #                                also copies its plot and pictures into docs/images/
 #   bench/run.sh --refresh-lessons [experiments|all]
@@ -29,8 +32,8 @@ for arg in "$@"; do
   case "$arg" in
     --refresh-lessons) refresh_lessons=1 ;;
     --refresh-docs) refresh_docs=1 ;;
-    all | throughput | render | experiments | tree-open | compare) what=$arg ;;
-    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare]" >&2; exit 2 ;;
+    all | throughput | render | experiments | tree-open | compare | import) what=$arg ;;
+    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare|import]" >&2; exit 2 ;;
   esac
 done
 if [ "$refresh_lessons" = 1 ] && [ "$what" != all ] && [ "$what" != experiments ]; then
@@ -107,5 +110,8 @@ if [ "$what" = compare ]; then
     done
     echo "  copied to docs/images/ (--refresh-docs); paste $results/compare.md into docs/experiments.md"
   fi
+fi
+if [ "$what" = import ]; then
+  RAYSTEP_BUILD="$build" bench/import.sh "${quick[@]}"
 fi
 echo "bench/run.sh: done in $(( $(date +%s) - start )) s; figures in $results/summary.json"
