@@ -42,6 +42,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 
 add_subdirectory(engine)
+# OpenImageIO behind a module the engine loads on demand (engine/core/image_module.hpp).
+add_subdirectory(oiio_module)
 add_subdirectory(cli)
 add_subdirectory(student)
 add_subdirectory(distributed)

@@ -15,6 +15,9 @@ foreach(program raystep-inspect raystep-pov-export)
   endif()
 endforeach()
 install(TARGETS ${programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Runtime)
+# OpenImageIO's module (oiio_module/), which the programs load from ../lib (CMAKE_INSTALL_LIBDIR
+# relative to the bin folder) the first time a file needs a format raystep does not read itself.
+install(TARGETS raystep_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime)
 
 # The engine. Its INSTALL_INTERFACE include directory is include/raystep (engine/CMakeLists.txt),
 # so the headers keep including each other as "core/color.hpp".
@@ -27,9 +30,8 @@ install(TARGETS raystep_engine EXPORT raystepTargets
 #   everything but glm (scripts/test-install.sh checks it; the library still links the others
 #   and the config finds them):
 #   scene/json_reader.hpp (nlohmann/json), the scene reader's and the ray-tree reader's helper;
-#   shading/decoded_texture_input.hpp (OpenImageIO), shading/texture.cpp's;
 # - accel/embree_accelerator.hpp when the library was built without Embree: nothing defines it.
-set(internal_headers scene/json_reader.hpp shading/decoded_texture_input.hpp)
+set(internal_headers scene/json_reader.hpp)
 if(NOT RAYSTEP_ENGINE_HAS_EMBREE)
   list(APPEND internal_headers accel/embree_accelerator.hpp)
 endif()

@@ -1,6 +1,10 @@
 # The engine: one static library, raystep::engine, one folder per idea (docs/architecture.md).
 find_package(glm REQUIRED)
+# OpenImageIO is not linked: the engine loads it, through raystep's module (oiio_module/), the
+# first time a file needs it (core/image_module.hpp). Only its version is read here, for
+# --version. PNG is read and written through libpng (core/png_file.cpp).
 find_package(OpenImageIO REQUIRED)
+find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TBB REQUIRED)
@@ -13,7 +17,12 @@ foreach(folder ${folders})
 endforeach()
 # `--version` prints the project VERSION (core/version.cpp); only that file is given it.
 set_source_files_properties(core/version.cpp PROPERTIES
-  COMPILE_DEFINITIONS "RAYSTEP_VERSION=\"${PROJECT_VERSION}\"")
+  COMPILE_DEFINITIONS "RAYSTEP_VERSION=\"${PROJECT_VERSION}\";RAYSTEP_OIIO_VERSION=\"${OpenImageIO_VERSION}\"")
+# Where the image module is looked for besides the program's own folder and ../lib: the library
+# folder of the installation, relative to its bin folder and absolute (core/image_module.cpp).
+file(RELATIVE_PATH module_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+set_source_files_properties(core/image_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RAYSTEP_MODULE_FROM_BINDIR=\"${module_from_bindir}\";RAYSTEP_MODULE_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}\"")
 
 set(embree_found OFF)
 if(RAYSTEP_WITH_EMBREE)
@@ -37,7 +46,7 @@ target_compile_features(raystep_engine PUBLIC cxx_std_20)
 set_target_properties(raystep_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(raystep_engine
   PUBLIC glm::glm
-  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json assimp::assimp TBB::tbb)
+  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json assimp::assimp TBB::tbb)
 if(embree_found)
   target_link_libraries(raystep_engine PRIVATE embree)
   target_compile_definitions(raystep_engine PRIVATE RAYSTEP_HAVE_EMBREE=1)

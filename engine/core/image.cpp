@@ -1,9 +1,7 @@
 #include "core/image.hpp"
 
-#include <OpenImageIO/imageio.h>
-#include <unistd.h>
-
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,9 +11,13 @@
 #include <string_view>
 
 #include "core/error.hpp"
+#include "core/image_codec.hpp"
+#include "core/image_module.hpp"
 #include "core/input_file.hpp"
 #include "core/interrupt.hpp"
 #include "core/pfm.hpp"
+#include "core/png_file.hpp"
+#include "core/pnm_file.hpp"
 #include "core/temp_file.hpp"
 
 namespace raystep {
@@ -48,11 +50,33 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
-// The type each channel is stored as: floats for light, otherwise 8 or 16-bit codes.
-OIIO::TypeDesc storage_type(const std::string& path, int bits) {
-  if (holds_light(path, bits)) return bits == 16 ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT;
-  return bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+// The formats raystep writes itself; every other goes through OpenImageIO's module.
+enum class Writer { png, pnm, pfm, module };
+
+Writer writer_for(const std::string& ext) {
+  if (ext == ".png") return Writer::png;
+  if (ext == ".ppm" || ext == ".pgm" || ext == ".pnm") return Writer::pnm;
+  if (ext == ".pfm") return Writer::pfm;
+  return Writer::module;
 }
+
+// The extensions OpenImageIO 2.4 (as Debian builds it) has a writer for, besides raystep's own:
+// asked of the module by the test image_module.the_writable_extensions_are_openimageios, and
+// kept here so that checking `-o` before a render does not load OpenImageIO.
+constexpr std::string_view kModuleWritable[] = {
+    ".exr",  ".sxr",  ".mxr",  ".tif",   ".tiff", ".tx",   ".env",  ".sm",   ".vsm",
+    ".jpg",  ".jpe",  ".jpeg", ".jif",   ".jfif", ".jfi",  ".bmp",  ".dpx",  ".fits",
+    ".gif",  ".heic", ".heif", ".heics", ".avif", ".hdr",  ".rgbe", ".ico",  ".iff",
+    ".z",    ".jp2",  ".j2k",  ".null",  ".nul",  ".pbm",  ".rla",  ".sgi",  ".rgb",
+    ".rgba", ".bw",   ".int",  ".inta",  ".tga",  ".tpic", ".term", ".webp", ".zfile"};
+
+// The storage of each channel: floats for light, otherwise 8 or 16-bit codes.
+RaystepStorage storage_type(const std::string& path, int bits) {
+  if (holds_light(path, bits)) return bits == 16 ? raystep_half : raystep_float;
+  return bits == 16 ? raystep_uint16 : raystep_uint8;
+}
+
+int stop_requested() { return interrupt_requested() ? 1 : 0; }
 
 }  // namespace
 
@@ -80,9 +104,10 @@ bool holds_light(const std::string& path, int bits) {
 }
 
 bool can_write_image(const std::string& path) {
-  if (lower_extension(path) == ".pfm") return true;
-  auto out = OIIO::ImageOutput::create(path);
-  return out != nullptr;
+  const std::string ext = lower_extension(path);
+  if (writer_for(ext) != Writer::module) return true;
+  return std::find(std::begin(kModuleWritable), std::end(kModuleWritable), ext) !=
+         std::end(kModuleWritable);
 }
 
 void write_image(const std::string& path, const Image& image, const ImageEncoding& encoding) {
@@ -91,44 +116,56 @@ void write_image(const std::string& path, const Image& image, const ImageEncodin
   if (std::find(depths.begin(), depths.end(), bits) == depths.end()) {
     throw InputError(path, "", bit_depths_words(path), std::to_string(bits));
   }
-  const bool light = holds_light(path, bits);
-  if (lower_extension(path) == ".pfm") {
-    TempFile temp(path);
-    write_pfm(temp.path(), image, path);
-    temp.commit();
-    return;
-  }
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) {
-    throw InputError(path, "", "an image file name with an extension OpenImageIO can write",
+  const std::string ext = lower_extension(path);
+  const Writer writer = writer_for(ext);
+  if (!can_write_image(path)) {
+    throw InputError(path, "", "an image file name with an extension raystep can write",
                      "'" + fs::path(path).extension().string() + "'");
   }
-  TempFile temp(path);
-  OIIO::ImageSpec spec(image.width(), image.height(), 3, storage_type(path, bits));
-  // Integer codes: clamped, encoded by the curve, rounded to the nearest code by OpenImageIO.
-  // The tag tells every reader (and read_image) which curve to undo.
-  std::vector<float> encoded;
-  const float* pixels = image.data().data();
+  // Integer codes: clamped, encoded by the curve, then rounded to the nearest code by the
+  // writer. The file's tag tells every reader (and read_image) which curve to undo.
+  const bool light = holds_light(path, bits);
+  const bool srgb = encoding.transfer == Transfer::srgb;
+  Image encoded;
   if (!light) {
-    encoded = image.data();
-    const bool srgb = encoding.transfer == Transfer::srgb;
-    for (float& v : encoded) {
+    encoded = image;
+    for (float& v : encoded.data()) {
       const double clamped = std::clamp(static_cast<double>(v), 0.0, 1.0);
       v = static_cast<float>(srgb ? srgb_encode(clamped) : clamped);
     }
-    pixels = encoded.data();
-    spec.attribute("oiio:ColorSpace", srgb ? "sRGB" : "linear");
-    if (!srgb) spec.attribute("oiio:Gamma", 1.0f);
-  } else {
-    spec.attribute("oiio:ColorSpace", "linear");
   }
-  if (!out->open(temp.path(), spec)) {
-    throw InputError(path, "", "a writable image file", out->geterror());
-  }
-  const bool written = out->write_image(OIIO::TypeDesc::FLOAT, pixels);
-  const bool closed = out->close();
-  if (!written || !closed) {
-    throw InputError(path, "", "the image to be written completely", out->geterror());
+  const Image& pixels = light ? image : encoded;
+  // The module is loaded before the temporary file is made: a missing module leaves nothing.
+  const RaystepImageModule* module =
+      writer == Writer::module ? &image_module("writing " + path + " (a " + ext + " file)")
+                               : nullptr;
+  TempFile temp(path);
+  switch (writer) {
+    case Writer::png:
+      write_png(temp.path(), pixels, bits, encoding.transfer, path);
+      break;
+    case Writer::pnm:
+      write_pnm(temp.path(), pixels, bits, path);
+      break;
+    case Writer::pfm:
+      write_pfm(temp.path(), pixels, path);
+      break;
+    case Writer::module: {
+      char error[512] = "";
+      const char* space = light ? "linear" : srgb ? "sRGB" : "linear";
+      const float gamma = light || srgb ? 0.0f : 1.0f;
+      // The temporary file keeps the extension, which chooses OpenImageIO's writer.
+      if (!module->write(temp.path().c_str(), temp.path().c_str(), pixels.data().data(),
+                         pixels.width(), pixels.height(), storage_type(path, bits), space, gamma,
+                         error, sizeof error)) {
+        std::string message = error;
+        for (size_t at; (at = message.find(temp.path())) != std::string::npos;)
+          message.replace(at, temp.path().size(), path);
+        throw InputError(path, "", "the image to be written completely",
+                         message.empty() ? "an error without a message" : message);
+      }
+      break;
+    }
   }
   temp.commit();
 }
@@ -137,9 +174,11 @@ namespace {
 
 // How an image file is read: the OpenImageIO reader for its format, and at most how many
 // bytes of pixels one byte of such a file can unpack to (0: no bound the format promises).
+enum class Codec { png, pnm, pfm, module };
 struct ImageFormat {
   const char* reader;
   double max_expansion;
+  Codec codec = Codec::module;
 };
 
 // The format of an image file, from its first bytes (its "magic number"). The reader is then
@@ -149,7 +188,8 @@ struct ImageFormat {
 std::optional<ImageFormat> image_format(const std::string& head, const std::string& path) {
   auto starts = [&](std::string_view magic) { return head.compare(0, magic.size(), magic) == 0; };
   using namespace std::string_view_literals;
-  if (starts("\x89PNG\r\n\x1a\n"sv)) return ImageFormat{"png", 1032};  // deflate's best ratio
+  if (starts("\x89PNG\r\n\x1a\n"sv))
+    return ImageFormat{"png", 1032, Codec::png};  // deflate's best ratio
   if (starts("\xff\xd8\xff"sv)) return ImageFormat{"jpeg", 0};
   if (starts("II*\0"sv) || starts("MM\0*"sv) || starts("II+\0"sv) || starts("MM\0+"sv)) {
     return ImageFormat{"tiff", 0};
@@ -157,8 +197,9 @@ std::optional<ImageFormat> image_format(const std::string& head, const std::stri
   if (starts("\x76\x2f\x31\x01"sv)) return ImageFormat{"openexr", 0};
   if (starts("BM"sv)) return ImageFormat{"bmp", 256};  // run lengths up to 255
   if (starts("#?RADIANCE"sv) || starts("#?RGBE"sv)) return ImageFormat{"hdr", 128};
-  if (head.size() >= 2 && head[0] == 'P' && std::strchr("123456fF", head[1]) != nullptr) {
-    return ImageFormat{"pnm", 8};  // 1 bit a pixel at most
+  if (starts("PF"sv) || starts("Pf"sv)) return ImageFormat{"pfm", 1, Codec::pfm};
+  if (head.size() >= 2 && head[0] == 'P' && std::strchr("123456", head[1]) != nullptr) {
+    return ImageFormat{"pnm", 8, Codec::pnm};  // 1 bit a pixel at most
   }
   if (starts("GIF87a"sv) || starts("GIF89a"sv)) return ImageFormat{"gif", 0};
   if (starts("RIFF"sv) && head.size() >= 12 && head.compare(8, 4, "WEBP") == 0)
@@ -192,27 +233,73 @@ std::string reader_error(std::string message, const InputFile& file) {
 
 namespace {
 
-// The curve a file's codes were encoded with, from OpenImageIO's reading of its tag.
-// OpenImageIO calls a tagless PNG "sRGB", and an 8-bit PPM "Rec709" (its primaries); 8-bit
-// files without a tag (TIFF, BMP, Targa) are sRGB in practice too: that is what screens show.
-// Floating-point formats hold light unless they say otherwise.
-struct FileCurve {
-  enum Kind { none, srgb, power } kind;
-  double exponent = 1.0;  // for `power`: light = code^exponent
-};
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
 
-FileCurve file_curve(const OIIO::ImageSpec& spec) {
-  const std::string space = spec.get_string_attribute("oiio:ColorSpace");
-  const float gamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
-  const bool floats = spec.format.basetype == OIIO::TypeDesc::FLOAT ||
-                      spec.format.basetype == OIIO::TypeDesc::HALF ||
-                      spec.format.basetype == OIIO::TypeDesc::DOUBLE;
-  auto is = [&](const char* name) { return OIIO::Strutil::iequals(space, name); };
+// The curve a file's codes were encoded with, from OpenImageIO's reading of its tag.
+// 8-bit files without a tag (TIFF, BMP, Targa) are sRGB in practice: that is what screens
+// show. Floating-point formats hold light unless they say otherwise.
+FileCurve file_curve(const RaystepImageHeader& header) {
+  const std::string_view space = header.color_space;
+  auto is = [&](const char* name) { return iequals(space, name); };
   if (is("linear") || is("scene_linear") || is("lin_srgb")) return {FileCurve::none};
   if (is("sRGB")) return {FileCurve::srgb};
-  if (gamma > 0.0f && (is("GammaCorrected") || OIIO::Strutil::istarts_with(space, "Gamma")))
-    return gamma == 1.0f ? FileCurve{FileCurve::none} : FileCurve{FileCurve::power, gamma};
-  return floats ? FileCurve{FileCurve::none} : FileCurve{FileCurve::srgb};
+  const bool gamma_named = is("GammaCorrected") || iequals(space.substr(0, 5), "Gamma");
+  if (header.gamma > 0.0f && gamma_named) {
+    return header.gamma == 1.0f ? FileCurve{FileCurve::none}
+                                : FileCurve{FileCurve::power, header.gamma};
+  }
+  return header.floats ? FileCurve{FileCurve::none} : FileCurve{FileCurve::srgb};
+}
+
+// A file in a format raystep does not read itself, read by OpenImageIO through the module.
+StoredImage read_with_module(const InputFile& file, const ImageFormat& format,
+                             const ClaimCheck& check) {
+  const RaystepImageModule& module =
+      image_module("reading " + file.path() + " (a " + format.reader + " file)");
+  RaystepImageHeader header{};
+  char error[512] = "";
+  // The opened file itself is read (by its /dev/fd name), not whatever `path` names by now.
+  void* handle = module.open(format.reader, file.fd_path().c_str(), &header, error, sizeof error);
+  if (handle == nullptr) {
+    throw InputError(file.path(), "",
+                     std::string("an image OpenImageIO can read as ") + format.reader,
+                     reader_error(error, file));
+  }
+  const std::unique_ptr<void, void (*)(void*)> closing(handle, module.close);
+  HeaderClaim claim{header.width, header.height, header.channels, header.bits};
+  check(claim);
+  StoredImage out{allocate_image(file.path(), claim), file_curve(header)};
+  // The first three channels, or one channel (grey) into every third float, copied to the
+  // other two afterwards. The reader's progress callback stops it at the first Ctrl-C.
+  const int channels = std::min(header.channels, 3) == 3 ? 3 : 1;
+  if (!module.read(handle, channels, out.image.data().data(), stop_requested, error,
+                   sizeof error)) {
+    if (interrupt_requested()) {
+      throw InputError(file.path(), "", "the image to be read", "interrupted");
+    }
+    throw InputError(file.path(), "", "readable image pixels", reader_error(error, file));
+  }
+  if (channels == 1) {
+    auto& rgb = out.image.data();
+    for (size_t i = 0; i < rgb.size(); i += 3) rgb[i + 1] = rgb[i + 2] = rgb[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+Image allocate_image(const std::string& path, const HeaderClaim& claim) {
+  try {
+    return Image(claim.width, claim.height);
+  } catch (const std::bad_alloc&) {
+    throw InputError(path, "", "an image that fits in memory",
+                     std::to_string(claim.width) + "x" + std::to_string(claim.height));
+  }
 }
 
 void decode_to_light(std::vector<float>& rgb, const FileCurve& curve) {
@@ -226,8 +313,6 @@ void decode_to_light(std::vector<float>& rgb, const FileCurve& curve) {
   }
 }
 
-}  // namespace
-
 Image read_image(const std::string& path, int max_side, int64_t max_bytes, PixelValues values) {
   // A file holds its pixels at worst uncompressed, and headers besides.
   const InputFile file(path, "an image file", max_bytes + std::min(max_bytes, int64_t{64} << 20));
@@ -238,58 +323,48 @@ Image read_image(const std::string& path, int max_side, int64_t max_bytes, Pixel
                      "an image file (PNG, JPEG, TIFF, OpenEXR, BMP, HDR, PNM, GIF, WebP, Targa)",
                      hex_bytes(head));
   }
-  auto in = OIIO::ImageInput::create(format->reader);
-  OIIO::ImageSpec spec;
-  // The opened file itself is read (by its /dev/fd name), not whatever `path` names by now.
-  if (!in || !in->open(file.fd_path(), spec)) {
-    throw InputError(path, "", std::string("an image OpenImageIO can read as ") + format->reader,
-                     reader_error(in ? in->geterror() : OIIO::geterror(), file));
-  }
   // The header's claims are checked before any pixel memory is allocated: the sides, the
   // bytes the pixels take, and whether a file of this size can hold that many bytes at all.
-  if (spec.width < 1 || spec.height < 1 || spec.width > max_side || spec.height > max_side) {
-    throw InputError(path, "", "an image of at most " + std::to_string(max_side) + " pixels a side",
-                     std::to_string(spec.width) + "x" + std::to_string(spec.height));
+  const ClaimCheck check = [&](const HeaderClaim& c) {
+    if (c.width < 1 || c.height < 1 || c.width > max_side || c.height > max_side) {
+      throw InputError(path, "",
+                       "an image of at most " + std::to_string(max_side) + " pixels a side",
+                       std::to_string(c.width) + "x" + std::to_string(c.height));
+    }
+    const int bytes_per = std::max(c.bits / 8, 1);
+    const double bytes = double(c.width) * c.height * std::max(c.channels, 0) * bytes_per;
+    const std::string claim = std::to_string(c.width) + "x" + std::to_string(c.height) + "x" +
+                              std::to_string(c.channels) + " channels of " +
+                              std::to_string(bytes_per * 8) + " bits";
+    if (c.channels < 1 || bytes > double(max_bytes)) {
+      throw InputError(path, "",
+                       "an image of at most " + byte_count_words(max_bytes) + " of pixels",
+                       claim + " (" + std::to_string(int64_t(bytes)) + " bytes)");
+    }
+    if (format->max_expansion > 0 && bytes > format->max_expansion * double(file.size()) + 4096) {
+      throw InputError(path, "the header",
+                       "an image whose pixels a " + byte_count_words(file.size()) + " " +
+                           format->reader + " file can hold",
+                       claim);
+    }
+  };
+  StoredImage stored;
+  switch (format->codec) {
+    case Codec::png:
+      stored = read_png(file, check);
+      break;
+    case Codec::pnm:
+      stored = read_pnm(file, check);
+      break;
+    case Codec::pfm:
+      stored = read_pfm(file, check);
+      break;
+    case Codec::module:
+      stored = read_with_module(file, *format, check);
+      break;
   }
-  const double bytes = double(spec.width) * spec.height * std::max(spec.depth, 1) *
-                       std::max(spec.nchannels, 0) * spec.format.size();
-  const std::string claim = std::to_string(spec.width) + "x" + std::to_string(spec.height) + "x" +
-                            std::to_string(spec.nchannels) + " channels of " +
-                            std::to_string(spec.format.size() * 8) + " bits";
-  if (spec.nchannels < 1 || bytes > double(max_bytes)) {
-    throw InputError(path, "", "an image of at most " + byte_count_words(max_bytes) + " of pixels",
-                     claim + " (" + std::to_string(int64_t(bytes)) + " bytes)");
-  }
-  if (format->max_expansion > 0 && bytes > format->max_expansion * double(file.size()) + 4096) {
-    throw InputError(path, "the header",
-                     "an image whose pixels a " + byte_count_words(file.size()) + " " +
-                         format->reader + " file can hold",
-                     claim);
-  }
-
-  // Read straight into the image's RGB floats: the first three channels, or one channel
-  // (grey) into every third float, copied to the other two afterwards. A second Ctrl-C is not
-  // needed: the reader's progress callback stops it at the first.
-  Image image;
-  try {
-    image = Image(spec.width, spec.height);
-  } catch (const std::bad_alloc&) {
-    throw InputError(path, "", "an image that fits in memory", claim);
-  }
-  const int channels = std::min(spec.nchannels, 3) == 3 ? 3 : 1;
-  const OIIO::stride_t xstride = 3 * sizeof(float);
-  auto stop_on_interrupt = [](void*, float) { return interrupt_requested(); };
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, image.data().data(), xstride,
-                      OIIO::AutoStride, OIIO::AutoStride, stop_on_interrupt, nullptr)) {
-    if (interrupt_requested()) throw InputError(path, "", "the image to be read", "interrupted");
-    throw InputError(path, "", "readable image pixels", reader_error(in->geterror(), file));
-  }
-  if (channels == 1) {
-    auto& rgb = image.data();
-    for (size_t i = 0; i < rgb.size(); i += 3) rgb[i + 1] = rgb[i + 2] = rgb[i];
-  }
-  if (values == PixelValues::light) decode_to_light(image.data(), file_curve(spec));
-  return image;
+  if (values == PixelValues::light) decode_to_light(stored.image.data(), stored.curve);
+  return std::move(stored.image);
 }
 
 }  // namespace raystep

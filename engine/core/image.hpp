@@ -1,7 +1,8 @@
 #pragma once
-// An image is a grid of linear RGB values, row 0 at the top (docs/camera.md). Files are read
-// and written through OpenImageIO, so every format it knows works, chosen by the extension
-// (and PFM, which OpenImageIO reads but does not write, by our own writer, core/pfm.hpp).
+// An image is a grid of linear RGB values, row 0 at the top (docs/camera.md). PNG, PPM and PFM
+// files are read and written by raystep itself (core/png_file, core/pnm_file, core/pfm); every
+// other format OpenImageIO knows (EXR, TIFF, JPEG, HDR, ...) through its module, loaded only
+// when such a file is met (core/image_module.hpp). The format is chosen by the extension.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -81,7 +82,8 @@ inline Image read_image_codes(const std::string& path) {
   return read_image(path, 1 << 30, int64_t{1} << 40, PixelValues::as_stored);
 }
 
-// True when OpenImageIO has a writer for the extension of `path`.
+// True when raystep (PNG, PPM, PFM) or OpenImageIO has a writer for the extension of `path`.
+// Answered without loading OpenImageIO, so that checking `-o` costs nothing.
 bool can_write_image(const std::string& path);
 
 }  // namespace raystep

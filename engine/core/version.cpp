@@ -1,6 +1,5 @@
 #include "core/version.hpp"
 
-#include <OpenImageIO/oiioversion.h>
 #include <assimp/version.h>
 #include <oneapi/tbb/version.h>
 
@@ -29,7 +28,7 @@ const char* raystep_version() { return RAYSTEP_VERSION; }
 
 std::vector<std::pair<std::string, std::string>> engine_library_versions() {
   std::vector<std::pair<std::string, std::string>> v = {
-      {"OpenImageIO", OIIO_VERSION_STRING},
+      {"OpenImageIO", RAYSTEP_OIIO_VERSION " (loaded on demand)"},
       {"assimp", dotted(aiGetVersionMajor(), aiGetVersionMinor(), aiGetVersionPatch())},
       {"TBB", dotted(TBB_VERSION_MAJOR, TBB_VERSION_MINOR, TBB_VERSION_PATCH)},
   };

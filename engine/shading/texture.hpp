@@ -3,14 +3,15 @@
 // u runs left to right, v bottom to top (the OBJ convention), and both repeat outside [0, 1].
 //   nearest: the original's rule, the texel whose centre is nearest. Cheap, and at a distance,
 //            where one pixel covers many texels, it picks one of them at random: moire.
-//   mipmap:  OpenImageIO's TextureSystem with trilinear MIP-mapping: the texture is averaged
-//            over the pixel's footprint, the improvement the original wished for. It reads
-//            the scene's decoded images (light), never the files again.
-#include <memory>
+//   mipmap:  trilinear MIP-mapping (shading/mip_pyramid.hpp): the texture is averaged over the
+//            pixel's footprint, the improvement the original wished for. Its pyramids are
+//            built from the scene's decoded images (light), never from the files again.
 #include <utility>
+#include <vector>
 
 #include "core/named_values.hpp"
 #include "scene/scene.hpp"
+#include "shading/mip_pyramid.hpp"
 
 namespace raystep {
 
@@ -37,8 +38,8 @@ std::pair<int, int> nearest_texel_of(int width, int height, const Vec2& uv);
 
 class TextureSampler {
  public:
+  // With the mipmap filter, builds every texture's pyramid, once, here.
   TextureSampler(const Scene& scene, TextureFilter filter);
-  ~TextureSampler();
   TextureSampler(const TextureSampler&) = delete;
   TextureSampler& operator=(const TextureSampler&) = delete;
 
@@ -54,8 +55,7 @@ class TextureSampler {
  private:
   const Scene& scene_;
   TextureFilter filter_;
-  struct System;
-  std::unique_ptr<System> system_;
+  std::vector<MipPyramid> pyramids_;  // one per texture, for the mipmap filter
 };
 
 }  // namespace raystep

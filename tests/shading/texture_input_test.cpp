@@ -170,9 +170,9 @@ TEST(texture_input, non_finite_uv_stays_inside_the_texture) {
   }
 }
 
-// The mipmap filter's texture system reads the decoded image the scene holds, never the file
-// again (shading/decoded_texture_input.hpp): a PNG named .jpg is sampled as the PNG read_image
-// read, a file changed after loading changes nothing, and the texels are light.
+// The mipmap filter's pyramid is built from the decoded image the scene holds, never from the
+// file again: a PNG named .jpg is sampled as the PNG read_image read, a file changed after
+// loading changes nothing, and the texels are light.
 TEST(texture_input, the_mipmap_filter_samples_the_decoded_image_not_the_file) {
   const std::string dir = test::output_dir("texture_input_misnamed");
   write_image(dir + "/t.png", Image(4, 4, Color(0.5)));
@@ -190,9 +190,9 @@ TEST(texture_input, the_mipmap_filter_samples_the_decoded_image_not_the_file) {
   }
 }
 
-// Two samplers of one scene at once (as the inspector and a render may hold) each lend their
-// own images, and a sampler's images are withdrawn when it goes.
-TEST(texture_input, samplers_lend_their_images_independently) {
+// Two samplers of two scenes at once (as the inspector and a render may hold): each samples
+// its own textures, and one going leaves the other whole.
+TEST(texture_input, samplers_of_two_scenes_are_independent) {
   Scene scene;
   scene.textures.push_back({"red", Image(2, 2, Color(1, 0, 0))});
   auto first = std::make_unique<TextureSampler>(scene, TextureFilter::mipmap);
