@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <string_view>
+#include <type_traits>
 
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
@@ -263,6 +264,11 @@ class BinarySource {
   }
   std::string where() const { return "byte " + std::to_string(at_); }
 
+  // For the fast paths: the bytes not read yet, and moving past the ones used.
+  std::string_view rest() const { return bytes_.substr(at_); }
+  void advance(size_t n) { at_ += n; }
+  bool swaps() const { return swap_; }
+
  private:
   template <class T>
   T take() {
@@ -368,7 +374,15 @@ class BodyReader {
     mesh.triangles.reserve(static_cast<size_t>(face->count));
 
     for (const Element& e : h_.elements) {
-      for (int64_t i = 0; i < e.count; ++i) {
+      // The common layouts of a binary file are read by a fast path first; it stops at the
+      // first element it cannot take as it is, which the general path below then reads again
+      // from its start, and refuses if it must, with the same message.
+      int64_t i = 0;
+      if constexpr (std::is_same_v<Source, BinarySource>) {
+        if (&e == vertex) i = fast_vertices(source, e, mesh);
+        if (&e == face) i = fast_faces(source, e, mesh);
+      }
+      for (; i < e.count; ++i) {
         if ((i & 0xffff) == 0 && interrupt_requested())
           throw InputError(file_.path(), "", "the mesh file to be read", "interrupted");
         try {
@@ -473,6 +487,76 @@ class BodyReader {
       if (!color_ok(c)) throw_color(file_.path(), place(e, int64_t(i), s), c);
       mesh.vertex_colors.push_back(c);
     }
+  }
+
+  // Vertices whose properties are all scalars, those read float (colours uchar): a fixed
+  // record, each value at its offset. Returns how many were read.
+  int64_t fast_vertices(BinarySource& s, const Element& e, Mesh& mesh) {
+    size_t record = 0;
+    size_t offset[kSlots] = {};
+    for (const Property& p : e.properties) {
+      if (p.list) return 0;
+      if (p.slot != kNone) {
+        if (p.slot >= kRed ? p.type != Type::u8 : p.type != Type::f32) return 0;
+        offset[p.slot] = record;
+      }
+      record += static_cast<size_t>(size_of(p.type));
+    }
+    const bool swap = s.swaps();
+    auto f32 = [swap](const char* at) {
+      uint32_t bits;
+      std::memcpy(&bits, at, 4);
+      if (swap) bits = __builtin_bswap32(bits);
+      return double(std::bit_cast<float>(bits));
+    };
+    int64_t i = 0;
+    for (; i < e.count; ++i) {
+      if ((i & 0xffff) == 0 && interrupt_requested()) return i;
+      const std::string_view rest = s.rest();
+      if (rest.size() < record) return i;
+      const char* at = rest.data();
+      Vertex v;
+      v.position = {f32(at + offset[kX]), f32(at + offset[kY]), f32(at + offset[kZ])};
+      if (mesh.has_normals)
+        v.normal = {f32(at + offset[kNx]), f32(at + offset[kNy]), f32(at + offset[kNz])};
+      if (uvs_) v.uv = {f32(at + offset[kU]), f32(at + offset[kV])};
+      if (!vertex_values_ok(v, mesh.has_normals, uvs_)) return i;
+      mesh.vertices.push_back(v);
+      if (colors_) {
+        auto u8 = [&](int slot) { return float(uint8_t(at[offset[slot]])) / 255.0f; };
+        mesh.vertex_colors.push_back({u8(kRed), u8(kGreen), u8(kBlue)});
+      }
+      s.advance(record);
+    }
+    return i;
+  }
+
+  // Faces whose only property is a uchar count and int or uint indices, with 3 corners.
+  int64_t fast_faces(BinarySource& s, const Element& e, Mesh& mesh) {
+    if (e.properties.size() != 1 || !e.properties[0].indices ||
+        e.properties[0].count_type != Type::u8 ||
+        (e.properties[0].type != Type::i32 && e.properties[0].type != Type::u32))
+      return 0;
+    const bool swap = s.swaps();
+    const bool is_signed = e.properties[0].type == Type::i32;
+    const auto vertices = static_cast<uint64_t>(find("vertex")->count);
+    const auto room = static_cast<size_t>(max_triangles_);
+    int64_t i = 0;
+    for (; i < e.count; ++i) {
+      if ((i & 0xffff) == 0 && interrupt_requested()) return i;
+      const std::string_view rest = s.rest();
+      if (rest.size() < 13 || uint8_t(rest[0]) != 3 || mesh.triangles.size() == room) return i;
+      std::array<uint32_t, 3> t;
+      std::memcpy(t.data(), rest.data() + 1, 12);
+      for (uint32_t& k : t) {
+        if (swap) k = __builtin_bswap32(k);
+        // A negative int is a large uint: out of range either way.
+        if (uint64_t(k) >= vertices || (is_signed && int32_t(k) < 0)) return i;
+      }
+      mesh.triangles.push_back(t);
+      s.advance(13);
+    }
+    return i;
   }
 
   template <class Source>

@@ -142,21 +142,23 @@ TEST(bad_inputs, interrupted_render_leaves_nothing) {
 TEST(bad_inputs, interrupted_mesh_import_stops_at_once) {
   const std::string dir = test::output_dir("interrupted_import");
   {
-    // A grid of 2 million triangles, about 60 MB: some seconds of importing.
-    std::ofstream obj(dir + "/grid.obj");
+    // A grid of 2 million triangles, about 50 MB: some seconds of importing. An OFF file, so
+    // that assimp reads it, in the sandbox (an OBJ or PLY of this size is read in under one).
+    std::ofstream off(dir + "/grid.off");
     constexpr int n = 1000;
+    off << "OFF\n" << (n + 1) * (n + 1) << " " << 2 * n * n << " 0\n";
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) obj << "v " << i << " " << j << " 0\n";
+      for (int i = 0; i <= n; ++i) off << i << " " << j << " 0\n";
     for (int j = 0; j < n; ++j) {
       for (int i = 0; i < n; ++i) {
-        const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
-        obj << "f " << a << " " << b << " " << d << "\nf " << a << " " << d << " " << c << "\n";
+        const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+        off << "3 " << a << " " << b << " " << d << "\n3 " << a << " " << d << " " << c << "\n";
       }
     }
   }
   std::ofstream(dir + "/scene.json") << R"({"format": "raystep-scene", "version": 1,
     "camera": { "position": [500, 500, 900], "look_at": [500, 500, 0], "width": 16, "height": 12 },
-    "materials": [ { "name": "m" } ], "objects": [ { "material": "m", "mesh": { "file": "grid.obj" } } ] })";
+    "materials": [ { "name": "m" } ], "objects": [ { "material": "m", "mesh": { "file": "grid.off" } } ] })";
   std::vector<std::string> args = {
       test::bin_path("raystep"), "render", dir + "/scene.json", "-q", "-o", dir + "/out.png"};
   std::vector<char*> argv;

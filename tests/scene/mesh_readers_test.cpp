@@ -52,32 +52,37 @@ void put(std::string& out, T value, bool big) {
 // The mesh as a PLY, with an element and properties our reader must skip: a vertex's
 // "quality" before its normal, a face's "flags" and a list of ints, and an "edge" element
 // between the vertices and the faces.
-std::string ply_of(const Source& s, const std::string& format) {
+// With `plain`, none of those: the layout most writers use, which the reader takes by a
+// faster path (float values, uchar colours, faces of a uchar count and int indices).
+std::string ply_of(const Source& s, const std::string& format, bool plain = false) {
   std::string out = "ply\nformat " + format + " 1.0\ncomment written by mesh_readers_test\n";
   out += "element vertex " + std::to_string(s.vertices.size()) + "\n";
-  out += "property float x\nproperty float y\nproperty float z\nproperty double quality\n";
+  out += "property float x\nproperty float y\nproperty float z\n";
+  if (!plain) out += "property double quality\n";
   out += "property float nx\nproperty float ny\nproperty float nz\n";
   out += "property float s\nproperty float t\n";
   out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-  out += "element edge 2\nproperty int vertex1\nproperty int vertex2\n";
+  if (!plain) out += "element edge 2\nproperty int vertex1\nproperty int vertex2\n";
   out += "element face " + std::to_string(s.faces.size()) + "\n";
-  out += "property uchar flags\nproperty list uchar int vertex_indices\n";
-  out += "property list ushort int extra\nend_header\n";
+  if (!plain) out += "property uchar flags\n";
+  out += "property list uchar int vertex_indices\n";
+  if (!plain) out += "property list ushort int extra\n";
+  out += "end_header\n";
   const bool ascii = format == "ascii", big = format == "binary_big_endian";
   for (const auto& v : s.vertices) {
     if (ascii) {
       for (int k = 0; k < 3; ++k) out += std::to_string(v[k]) + " ";
-      out += "0.5 ";
+      if (!plain) out += "0.5 ";
       for (int k = 3; k < 8; ++k) out += std::to_string(v[k]) + " ";
       for (int k = 8; k < 11; ++k) out += std::to_string(int(v[k])) + (k < 10 ? " " : "\n");
     } else {
       for (int k = 0; k < 3; ++k) put(out, v[k], big);
-      put(out, 0.5, big);
+      if (!plain) put(out, 0.5, big);
       for (int k = 3; k < 8; ++k) put(out, v[k], big);
       for (int k = 8; k < 11; ++k) put(out, uint8_t(v[k]), big);
     }
   }
-  for (int e = 0; e < 2; ++e) {
+  for (int e = 0; e < (plain ? 0 : 2); ++e) {
     if (ascii)
       out += "0 1\n";
     else
@@ -85,12 +90,13 @@ std::string ply_of(const Source& s, const std::string& format) {
   }
   for (const auto& f : s.faces) {
     if (ascii) {
-      out += "7 3 " + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
-             std::to_string(f[2]) + " 2 9 9\n";
+      out += (plain ? "3 " : "7 3 ") + std::to_string(f[0]) + " " + std::to_string(f[1]) + " " +
+             std::to_string(f[2]) + (plain ? "\n" : " 2 9 9\n");
     } else {
-      put(out, uint8_t(7), big), put(out, uint8_t(3), big);
+      if (!plain) put(out, uint8_t(7), big);
+      put(out, uint8_t(3), big);
       for (int i : f) put(out, int32_t(i), big);
-      put(out, uint16_t(2), big), put(out, int32_t(9), big), put(out, int32_t(9), big);
+      if (!plain) put(out, uint16_t(2), big), put(out, int32_t(9), big), put(out, int32_t(9), big);
     }
   }
   return out;
@@ -128,9 +134,14 @@ void expect_same(const ImportedMesh& ours, const ImportedMesh& theirs, bool colo
 
 TEST(mesh_readers, every_ply_encoding_reads_as_assimp_reads_it) {
   const Source s = random_mesh(7);
-  for (const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
-    SCOPED_TRACE(format);
-    const std::string path = write_file("mesh_readers_ply", format + ".ply", ply_of(s, format));
+  for (const auto& [format, plain] : {std::pair{"ascii", false},
+                                      {"binary_little_endian", false},
+                                      {"binary_big_endian", false},
+                                      {"binary_little_endian", true},
+                                      {"binary_big_endian", true}}) {
+    SCOPED_TRACE(std::string(format) + (plain ? ", plain" : ""));
+    const std::string path =
+        write_file("mesh_readers_ply", std::string(format) + ".ply", ply_of(s, format, plain));
     for (const MeshSurfaces surfaces : {MeshSurfaces::ignored, MeshSurfaces::imported}) {
       const ImportedMesh ours = import_mesh(path, 1000, 10, surfaces);
       const ImportedMesh theirs = import_mesh_with_assimp(path, 1000, surfaces);
