@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -36,32 +37,35 @@ InterfaceFaces faces_at_interface(const Scene& scene, const Accelerator& accel, 
   const TriangleTester exact(window, test);
   const bool confirm = accel.triangle_test() != test;
 
-  std::vector<FaceCrossing> found;
+  // One list per thread, emptied and reused (no allocation per transparent hit); nothing in
+  // the search below comes back here, so one list is enough.
+  thread_local std::vector<FaceCrossing> found;
+  found.clear();
   bool found_nearest = false;
-  accel.all_hits(
-      window,
-      [&](const Hit& h) {
-        const uint32_t object = scene.triangles[h.triangle].object;
-        // The nearest's own surface is the nearest triangle; its neighbours across an edge or
-        // a vertex are the same crossing.
-        if (object == nearest.object && h.triangle != nearest.triangle) return true;
-        Hit e = h;
-        if (confirm) {
-          const auto c = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
-                               scene.vertex(h.triangle, 2));
-          if (!c) return true;  // a float near-miss
-          e.t = c->t;
-          e.u = c->u;
-          e.v = c->v;
-        }
-        const double t = start + e.t;
-        if (std::abs(t - nearest.t) > along) return true;
-        if (h.triangle == nearest.triangle) found_nearest = true;
-        found.push_back(
-            {h.triangle, object, meets_front(scene, h.triangle, query.ray.direction), t, e.u, e.v});
-        return true;
-      },
-      counts);
+  const auto visit = [&](const Hit& h) {
+    const uint32_t object = scene.triangles[h.triangle].object;
+    // The nearest's own surface is the nearest triangle; its neighbours across an edge or
+    // a vertex are the same crossing.
+    if (object == nearest.object && h.triangle != nearest.triangle) return true;
+    Hit e = h;
+    if (confirm) {
+      const auto c = exact(scene.vertex(h.triangle, 0), scene.vertex(h.triangle, 1),
+                           scene.vertex(h.triangle, 2));
+      if (!c) return true;  // a float near-miss
+      e.t = c->t;
+      e.u = c->u;
+      e.v = c->v;
+    }
+    const double t = start + e.t;
+    if (std::abs(t - nearest.t) > along) return true;
+    if (h.triangle == nearest.triangle) found_nearest = true;
+    found.push_back(
+        {h.triangle, object, meets_front(scene, h.triangle, query.ray.direction), t, e.u, e.v});
+    return true;
+  };
+  // By reference: a std::function made from the lambda itself would copy its captures to the
+  // heap on every call.
+  accel.all_hits(window, std::cref(visit), counts);
   if (!found_nearest) found.push_back(nearest);  // missed by a hair in the window's frame
   // Nearest first, ties by triangle: the same faces in the same order from every accelerator.
   std::sort(found.begin(), found.end(), [](const FaceCrossing& a, const FaceCrossing& b) {

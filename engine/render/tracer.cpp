@@ -43,12 +43,13 @@ double index_of(const Object* o, double wavelength_nm) {
 
 bool dispersive(const Object* o) { return o && o->dispersion.dispersive(); }
 
-double uv_per_length(const Scene& scene, uint32_t tri) {
+// face: the triangle's scene.face_normal, which the caller has at hand.
+double uv_per_length(const Scene& scene, uint32_t tri, const Vec3& face) {
   const auto& t = scene.triangles[tri];
   const Vec2 a = scene.vertices[t.v[0]].uv, b = scene.vertices[t.v[1]].uv,
              c = scene.vertices[t.v[2]].uv;
   const double uv_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-  const double area = glm::length(scene.face_normal(tri));
+  const double area = glm::length(face);
   return area > 0.0 ? std::sqrt(uv_area / area) : 0.0;
 }
 }  // namespace
@@ -173,12 +174,16 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   }
   result.hit = true;
 
+  // The face normal (not normalised) is computed once per hit: it reads the three corners,
+  // often not in the cache, and the front test, the outward normal and the texture footprint
+  // all need it.
+  const Vec3 nearest_face = scene_.face_normal(hit->triangle);
   // Lesson 4, objects that touch: the faces of other objects on this same surface are crossed
   // with it, as one interface (render/interface.hpp). Only where the stack can change: a surface
   // that passes light on, or one the ray leaves; an opaque front face just reflects.
   const FaceCrossing nearest{hit->triangle,
                              scene_.triangles[hit->triangle].object,
-                             glm::dot(world.direction, scene_.face_normal(hit->triangle)) < 0.0,
+                             glm::dot(world.direction, nearest_face) < 0.0,
                              hit->t,
                              hit->u,
                              hit->v};
@@ -196,7 +201,9 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   const Material& m = scene_.materials[tri.material];
   const double t = shown.t;
   const Vec3 point = world.at(t);
-  const Vec3 outward = glm::normalize(scene_.face_normal(shown.triangle));
+  const Vec3 shown_face_normal =
+      shown.triangle == hit->triangle ? nearest_face : scene_.face_normal(shown.triangle);
+  const Vec3 outward = glm::normalize(shown_face_normal);
   const bool front = shown.front;
   const Vec3 facing = front ? outward : -outward;  // geometric normal on the incident side
   const bool smooth = at_least(options_.stage, Stage::shading) && m.smooth;
@@ -209,8 +216,8 @@ Color Tracer::trace(const RayState& ray, Context& ctx) const {
   if (at_least(options_.stage, Stage::shading) && m.texture >= 0) {
     surface.uv = interpolated_uv(scene_, shown.triangle, shown.u, shown.v);
     const double cos_view = std::max(0.05, std::abs(glm::dot(world.direction, outward)));
-    const double footprint =
-        pixel_angle_ * (ray.distance + t) / cos_view * uv_per_length(scene_, shown.triangle);
+    const double footprint = pixel_angle_ * (ray.distance + t) / cos_view *
+                             uv_per_length(scene_, shown.triangle, shown_face_normal);
     c = textures_.sample(m.texture, surface.uv, footprint);
     if (textures_.filter() == TextureFilter::nearest)
       surface.texel = textures_.nearest_texel(m.texture, surface.uv);
@@ -342,11 +349,14 @@ Color Tracer::local_lighting(const RayState& ray, const Vec3& hit, const Vec3& l
     LightRecord rec;
     rec.light = static_cast<int>(j);
     rec.distance = distance;
-    rec.spot = plugged::light_factor(light, world_point);
     // A light behind the geometric surface (or outside its cone) cannot reach the point: no
     // feeler. One that is behind the interpolated shading normal only does arrive; it is the
     // Lambert term's clamp, N.L <= 0 gives nothing (light_terms, lesson 5), that leaves it out.
-    const bool lit = rec.spot > 0.0 && glm::dot(facing, l) > 0.0;
+    // The cone factor (an atan2) is asked for only when the light is in front, or when a ray
+    // tree records it: behind the surface it changes nothing.
+    const bool in_front = glm::dot(facing, l) > 0.0;
+    if (in_front || ctx.observer) rec.spot = plugged::light_factor(light, world_point);
+    const bool lit = in_front && rec.spot > 0.0;
     if (lit && feelers) {
       rec.transmittance = shadow_transmittance(plugged::child_frame(ray.frame, lifted, feeler),
                                                glm::length(feeler), ray, id, rec, ctx);
@@ -377,8 +387,9 @@ Color Tracer::shadow_transmittance(const Frame& feeler, double distance, const R
   }
   rec.feeler = id;
   const RayQuery query{world, feeler, distance};
+  // Without an observer nobody reads the blockers of a shadowed feeler: they are not listed.
   FeelerResult f = cast_feeler(scene_, accel_, options_.transparency, test_, query,
-                               ctx.counts.traversal, ctx.observer);
+                               ctx.counts.traversal, ctx.observer, ctx.observer != nullptr);
   const double through = f.transmittance;
   rec.blockers = std::move(f.blockers);
   rec.absorption = std::move(f.absorption);

@@ -62,5 +62,32 @@ TEST(blocker_order, an_opaque_stop_lists_its_blockers_nearest_first) {
   EXPECT_DOUBLE_EQ(near.transmittance, 0.6);
 }
 
+// A render without a ray tree asks for no list (list_blockers = false): an opaque stop then
+// gives the same transmittance with no blockers, and a feeler that passes still lists its own.
+TEST(blocker_order, unlisted_blockers_change_no_transmittance) {
+  const Scene s = three_sheets();
+  const BruteForce brute(s, TriangleTest::frame);
+  RayQuery q;
+  q.frame = Frame::from_ray(Vec3(0.1, 0.2, 0.0), Vec3(0, 0, 1));
+  q.ray = Ray{q.frame.world_origin(), glm::normalize(q.frame.world_direction())};
+  q.t_max = 10.0;
+  TraversalCounts counts;
+  const FeelerResult stopped = cast_feeler(s, brute, TransparencyModel::simple, TriangleTest::frame,
+                                           q, counts, nullptr, false);
+  EXPECT_EQ(stopped.transmittance, 0.0);
+  EXPECT_TRUE(stopped.blockers.empty());
+  EXPECT_TRUE(stopped.absorption.empty());
+  q.t_max = 3.5;  // both panes and the wall: stopped again, by the wall between them
+  EXPECT_EQ(cast_feeler(s, brute, TransparencyModel::simple, TriangleTest::frame, q, counts,
+                        nullptr, false)
+                .transmittance,
+            0.0);
+  q.t_max = 1.5;  // the nearest pane only: 0.6 passes, listed or not
+  const FeelerResult passed = cast_feeler(s, brute, TransparencyModel::simple, TriangleTest::frame,
+                                          q, counts, nullptr, false);
+  EXPECT_DOUBLE_EQ(passed.transmittance, 0.6);
+  EXPECT_EQ(passed.blockers, (std::vector<uint32_t>{1}));
+}
+
 }  // namespace
 }  // namespace raystep
