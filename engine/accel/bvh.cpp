@@ -612,8 +612,8 @@ inline float box_limit(double t, float pad) {
   return static_cast<float>(t) * (1.0f + 1e-6f) + 2.0f * pad;
 }
 
-// Steps 3 to 5 of the engine's frame test on a candidate (accel/bvh_leaves.hpp has rejected
-// the others): the engine's intersect_triangle_in_frame on the same transformed corners
+// The engine's frame test on a candidate (accel/bvh_leaves.hpp has rejected the others with
+// its steps 1 to 3): intersect_triangle_in_frame on the same transformed corners
 // intersect_triangle_frame would give it, so the result is bit for bit the engine's.
 inline std::optional<TriangleHit> exact_test(const FrameRows& f, const Bvh::Tri& t) {
   auto corner = [&](int k) {

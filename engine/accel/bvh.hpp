@@ -35,8 +35,8 @@
 //
 // Exactness: the boxes only decide which triangles are tested, and they are conservative
 // (rounded outwards, and widened per ray by a bound on the float error). Each triangle is
-// tested with the engine's own double-precision test in the ray's frame, its first two steps
-// in AVX2 on the same double arithmetic, the same bits (SPEC 3,
+// tested with the engine's own double-precision test in the ray's frame, its first three
+// steps in AVX2 on the same double arithmetic, the same bits (SPEC 3,
 // geometry/triangle_frame.hpp), on the same corners in the same order as brute force, so the
 // BVH returns exactly what brute force returns (same triangle, same distance bits, the lower
 // index of two at equal distance) and inherits the test's tie rule: no cracks at shared edges.

@@ -31,6 +31,12 @@ uint32_t leaf_candidates_scalar(const FrameRows& f, const Bvh::Tri* tris, uint32
     const double by = row(f.m + 4, t.x[1], t.y[1], t.z[1]);
     const double cy = row(f.m + 4, t.x[2], t.y[2], t.z[2]);
     if (all_one_side(ay, by, cy)) continue;
+    const double e_ab = ax * by - ay * bx;
+    const double e_bc = bx * cy - by * cx;
+    const double e_ca = cx * ay - cy * ax;
+    const bool inside =
+        (e_ab >= 0.0 && e_bc >= 0.0 && e_ca >= 0.0) || (e_ab <= 0.0 && e_bc <= 0.0 && e_ca <= 0.0);
+    if (!inside) continue;
     live |= 1u << k;
   }
   return live;
@@ -52,6 +58,19 @@ RAYSTEP_TARGET_AVX2 inline bool one_side4(__m256d v) {
          _mm256_movemask_pd(_mm256_cmp_pd(v, zero, _CMP_LT_OQ)) == 0xF;
 }
 
+// Step 3 on the four lanes: the edge functions e_ab, e_bc, e_ca (and e_ab again) of the
+// transformed corners, each a.x * b.y - a.y * b.x as in the scalar test; the origin is inside
+// when all are >= 0 or all are <= 0 (NaN: neither).
+RAYSTEP_TARGET_AVX2 inline bool inside4(__m256d x, __m256d y) {
+  // Lanes (b, c, a, b): the next corner of each lane's.
+  const __m256d x_next = _mm256_permute4x64_pd(x, _MM_SHUFFLE(1, 0, 2, 1));
+  const __m256d y_next = _mm256_permute4x64_pd(y, _MM_SHUFFLE(1, 0, 2, 1));
+  const __m256d e = _mm256_sub_pd(_mm256_mul_pd(x, y_next), _mm256_mul_pd(y, x_next));
+  const __m256d zero = _mm256_setzero_pd();
+  return _mm256_movemask_pd(_mm256_cmp_pd(e, zero, _CMP_GE_OQ)) == 0xF ||
+         _mm256_movemask_pd(_mm256_cmp_pd(e, zero, _CMP_LE_OQ)) == 0xF;
+}
+
 uint32_t leaf_candidates_avx2(const FrameRows& f, const Bvh::Tri* tris, uint32_t count) {
   __m256d mx[4], my[4];
   for (int i = 0; i < 4; ++i) {
@@ -62,8 +81,11 @@ uint32_t leaf_candidates_avx2(const FrameRows& f, const Bvh::Tri* tris, uint32_t
   for (uint32_t k = 0; k < count; ++k) {
     const Bvh::Tri& t = tris[k];
     const __m256d x = _mm256_load_pd(t.x), y = _mm256_load_pd(t.y), z = _mm256_load_pd(t.z);
-    if (one_side4(row4(mx, x, y, z))) continue;
-    if (one_side4(row4(my, x, y, z))) continue;
+    const __m256d fx = row4(mx, x, y, z);
+    if (one_side4(fx)) continue;
+    const __m256d fy = row4(my, x, y, z);
+    if (one_side4(fy)) continue;
+    if (!inside4(fx, fy)) continue;
     live |= 1u << k;
   }
   return live;

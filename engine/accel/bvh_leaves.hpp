@@ -1,8 +1,9 @@
 #pragma once
-// The BVH's leaf test, first half: steps 1 and 2 of the engine's frame test
+// The BVH's leaf test, first part: steps 1 to 3 of the engine's frame test
 // (geometry/triangle_frame.cpp) on every triangle of a leaf, which reject a triangle lying
-// wholly on one side of the plane x = 0 (then y = 0) of the ray's frame. Most triangles a ray
-// reaches end there; the few left (the candidates) go through the rest of the exact test.
+// wholly on one side of the plane x = 0 (then y = 0) of the ray's frame, then one whose edges
+// do not surround the ray. Every triangle a ray misses ends there but for the rare one in the
+// ray's plane or behind it; the candidates left go through the whole exact test.
 //
 // A triangle's corners are stored by coordinate (Bvh::Tri: the three x, the three y, the three
 // z, each padded to four with a copy of the first corner), so that one row of the ray's frame
@@ -25,7 +26,7 @@ struct FrameRows {
   }
 };
 
-// Bit k set: triangle tris[k] (k < count <= 16) survives steps 1 and 2.
+// Bit k set: triangle tris[k] (k < count <= 16) survives steps 1 to 3.
 uint32_t leaf_candidates_scalar(const FrameRows& f, const Bvh::Tri* tris, uint32_t count);
 RAYSTEP_TARGET_AVX2 uint32_t leaf_candidates_avx2(const FrameRows& f, const Bvh::Tri* tris,
                                                   uint32_t count);

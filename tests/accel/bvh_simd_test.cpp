@@ -1,7 +1,8 @@
 // The BVH's SIMD pieces (accel/bvh_boxes.hpp, accel/bvh_leaves.hpp) and how it picks them:
 //   - the float box test never misses a box the ray meets, rays along edges, through corners
 //     and lying in a face's plane included, and its AVX2 and SSE versions give the same bits;
-//   - the leaf pre-test keeps, in AVX2, exactly the triangles the scalar one keeps;
+//   - the leaf pre-test keeps every triangle the engine's frame test hits, and in AVX2
+//     exactly the triangles the scalar one keeps;
 //   - a BVH built for AVX2 and one built for the fallback return the same hits, bit for bit,
 //     visiting the same nodes, and both return brute force's answer;
 //   - RAYSTEP_ISA=sse makes pick_bvh_isa choose the fallback.
@@ -20,6 +21,7 @@
 #include "accel/bvh_boxes.hpp"
 #include "accel/bvh_leaves.hpp"
 #include "core/frame.hpp"
+#include "geometry/triangle_frame.hpp"
 #include "scene/build.hpp"
 #include "scene/scene.hpp"
 #include "support/random.hpp"
@@ -180,11 +182,11 @@ TEST(bvh_simd, box_test_drops_boxes_the_ray_misses) {
   }
 }
 
-TEST(bvh_simd, leaf_pre_test_keeps_the_same_triangles_in_avx2) {
-  if (!cpu_has_avx2()) GTEST_SKIP() << "no AVX2 on this processor";
+TEST(bvh_simd, leaf_pre_test_keeps_every_hit_and_the_same_triangles_in_avx2) {
+  const bool avx2 = cpu_has_avx2();
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  int kept = 0, dropped = 0;
+  int kept = 0, dropped = 0, hits = 0;
   for (int trial = 0; trial < 3000; ++trial) {
     Bvh::Tri tris[16];
     for (auto& t : tris) {
@@ -208,12 +210,24 @@ TEST(bvh_simd, leaf_pre_test_keeps_the_same_triangles_in_avx2) {
     const FrameRows f(q.frame);
     const uint32_t count = 1 + trial % 16;
     const uint32_t scalar = leaf_candidates_scalar(f, tris, count);
-    ASSERT_EQ(leaf_candidates_avx2(f, tris, count), scalar) << "trial " << trial;
+    if (avx2) ASSERT_EQ(leaf_candidates_avx2(f, tris, count), scalar) << "trial " << trial;
+    // Never drops a triangle the engine's frame test hits.
+    for (uint32_t k = 0; k < count; ++k) {
+      const Vec3 a(tris[k].x[0], tris[k].y[0], tris[k].z[0]);
+      const Vec3 b(tris[k].x[1], tris[k].y[1], tris[k].z[1]);
+      const Vec3 c(tris[k].x[2], tris[k].y[2], tris[k].z[2]);
+      if (intersect_triangle_frame(q.frame, a, b, c)) {
+        EXPECT_TRUE(scalar >> k & 1) << "trial " << trial << " triangle " << k;
+        ++hits;
+      }
+    }
     kept += __builtin_popcount(scalar);
     dropped += count - __builtin_popcount(scalar);
   }
-  EXPECT_GT(kept, 1000);
+  EXPECT_GT(kept, 500);
   EXPECT_GT(dropped, 1000);
+  EXPECT_GT(hits, 500);
+  if (!avx2) GTEST_SKIP() << "no AVX2 on this processor: only the fallback was checked";
 }
 
 void expect_same_hits(const Accelerator& a, const Accelerator& b, const Scene& s, bool exact,
