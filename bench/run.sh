@@ -7,6 +7,8 @@
 #   bench/run.sh tree-open       a 64x64 ray tree as JSON and CBOR, opened by the inspector
 #   bench/run.sh compare         raystep, POV-Ray and Tachyon side by side, 70 k to 3.3 M
 #                                triangles (about 15 minutes; not part of "all")
+#   bench/run.sh startup         whole-process times of every lesson at 320x240, --help, a bad
+#                                scene and an EXR render (bench/startup.sh; not part of "all")
 #   bench/run.sh import          binary PLY and OBJ meshes of 70 k to 3 M triangles: import
 #                                rate, whole 800x600 render, peak memory (bench/import.sh;
 #                                about 3 minutes; not part of "all")
@@ -32,8 +34,8 @@ for arg in "$@"; do
   case "$arg" in
     --refresh-lessons) refresh_lessons=1 ;;
     --refresh-docs) refresh_docs=1 ;;
-    all | throughput | render | experiments | tree-open | compare | import) what=$arg ;;
-    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare|import]" >&2; exit 2 ;;
+    all | throughput | render | experiments | tree-open | compare | import | startup) what=$arg ;;
+    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare|import|startup]" >&2; exit 2 ;;
   esac
 done
 if [ "$refresh_lessons" = 1 ] && [ "$what" != all ] && [ "$what" != experiments ]; then
@@ -110,6 +112,9 @@ if [ "$what" = compare ]; then
     done
     echo "  copied to docs/images/ (--refresh-docs); paste $results/compare.md into docs/experiments.md"
   fi
+fi
+if [ "$what" = startup ]; then
+  RAYSTEP_BUILD="$build" bench/startup.sh
 fi
 if [ "$what" = import ]; then
   RAYSTEP_BUILD="$build" bench/import.sh "${quick[@]}"

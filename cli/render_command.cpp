@@ -148,9 +148,10 @@ int render_one(const RenderArgs& a, const SceneDescription& description, const s
 int run_render(const RenderArgs& a) {
   const RenderOptions options = to_render_options(a.common);
   if (!can_write_image(a.output)) {
-    throw InputError("command line", "-o",
-                     "an image file name whose extension OpenImageIO can write",
-                     "\"" + a.output + "\"");
+    throw InputError(
+        "command line", "-o",
+        "an image file name whose extension raystep (PNG, PPM, PFM) or OpenImageIO can write",
+        "\"" + a.output + "\"");
   }
   const ImageEncoding encoding = image_encoding(a);
   SceneDescription description = load_and_move(a.common);

@@ -10,7 +10,7 @@ packages=(
   # fuzzing: clang with its libFuzzer and sanitizer runtimes; the format check
   clang libclang-rt-14-dev clang-format
   # engine libraries
-  libglm-dev libopenimageio-dev libopencv-core-dev openimageio-tools
+  libglm-dev libpng-dev libopenimageio-dev libopencv-core-dev openimageio-tools
   nlohmann-json3-dev libcli11-dev libassimp-dev libtbb-dev libembree-dev
   # tests
   libgtest-dev

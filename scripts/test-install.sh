@@ -3,7 +3,8 @@
 #
 #   1. installs an existing build into a scratch prefix (cmake --install BUILD --prefix OUT/prefix);
 #   2. checks the layout: headers under include/raystep/, the library, the package files, the
-#      programs; and that nothing installed points back into the source or build tree;
+#      programs and OpenImageIO's module (an installed raystep renders to EXR through it); and
+#      that nothing installed points back into the source or build tree;
 #   3. configures and builds examples/consumer against that prefix alone, with one more file that
 #      includes every installed header;
 #   4. runs the consumer (a 9x9 render of a red ball on blue) and checks what it prints.
@@ -86,6 +87,14 @@ if [ -x "$build/bin/raystep-inspect" ]; then
   [ -x "$prefix/bin/raystep-inspect" ] || fail "raystep-inspect is built but not installed"
 fi
 "$prefix/bin/raystep" --help >/dev/null || fail "the installed raystep --help failed"
+# OpenImageIO's module, which the installed programs load from their ../lib folder for every
+# format but PNG, PPM and PFM (engine/core/image_module.hpp): an EXR render must find it there.
+module=$(find "$prefix" -name libraystep_oiio.so | head -1)
+[ -n "$module" ] || fail "no libraystep_oiio.so under $prefix"
+scene="$source_dir/lessons/01-primary-rays/scene.json"
+RAYSTEP_IMAGE_MODULE= "$prefix/bin/raystep" render "$scene" --width 8 --height 6 -q -o "$out/module.exr" >/dev/null ||
+  fail "the installed raystep could not write an EXR (through $module)"
+[ -s "$out/module.exr" ] || fail "the installed raystep wrote no $out/module.exr"
 if grep -rlF -e "$source_dir/" -e "$build/" "$prefix/lib" "$prefix/include" --include='*.cmake' --include='*.hpp'; then
   fail "the installed package files above name the source or build tree"
 fi
