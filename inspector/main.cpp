@@ -255,9 +255,13 @@ int run(const Args& a) {
     }
     // Done: the system takes the memory back at once, where freeing a big tree's rays and
     // VTK's objects one by one took seconds. Nothing is left to write but what is buffered.
+    // (The AddressSanitizer build frees everything, so that its leak check still runs.)
+#ifndef __SANITIZE_ADDRESS__
     std::cout.flush();
     std::cerr.flush();
     std::_Exit(0);
+#endif
+    return 0;
   }
   window.run();
   return 0;
