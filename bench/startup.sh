@@ -6,7 +6,8 @@
 #   help        `raystep --help`
 #   bad-scene   a scene that does not parse, rendered to X.exr (fails before OpenImageIO loads)
 #   exr         lesson 1 at 320x240 to X.exr: the one case that loads OpenImageIO's module
-# Each is run as a whole process, wall time and peak resident memory (GNU time), best of N
+# Each is run as a whole process, wall time, CPU time (user + system: what a busy machine's
+# waiting for a core does not inflate) and peak resident memory (GNU time), best of N
 # rounds, the commands interleaved within each round; the load average is printed beside.
 #   bench/startup.sh [--rounds N]   (default 7)
 # Writes bench/results/startup.csv and the "startup" object of bench/results/summary.json.
@@ -37,13 +38,13 @@ commands+=("$raystep --help"
 
 load=$(cut -d' ' -f1 /proc/loadavg)
 raw="$work/raw.csv"
-echo "name,round,seconds,kilobytes" >"$raw"
+echo "name,round,seconds,cpu_seconds,kilobytes" >"$raw"
 for ((r = 1; r <= rounds; ++r)); do
   for i in "${!names[@]}"; do
     # Exit codes are not checked here but below: the bad scene is meant to fail.
-    /usr/bin/time -f "%e %M" -o "$work/time.txt" ${commands[$i]} >/dev/null 2>&1 || true
-    read -r seconds kb < <(tail -1 "$work/time.txt")
-    echo "${names[$i]},$r,$seconds,$kb" >>"$raw"
+    /usr/bin/time -f "%e %U %S %M" -o "$work/time.txt" ${commands[$i]} >/dev/null 2>&1 || true
+    read -r seconds user system kb < <(tail -1 "$work/time.txt")
+    echo "${names[$i]},$r,$seconds,$(awk -v u="$user" -v s="$system" 'BEGIN { print u + s }'),$kb" >>"$raw"
   done
 done
 # The commands must have done what they say: the PNGs and the EXR written, the bad scene refused.
@@ -58,19 +59,20 @@ import csv, json, os, sys
 raw, out, summary_path, load, rounds = sys.argv[1:]
 best = {}
 for row in csv.DictReader(open(raw)):
-    s, kb = float(row["seconds"]), int(row["kilobytes"])
-    b = best.setdefault(row["name"], [s, kb])
-    b[0], b[1] = min(b[0], s), min(b[1], kb)
+    s, cpu, kb = float(row["seconds"]), float(row["cpu_seconds"]), int(row["kilobytes"])
+    b = best.setdefault(row["name"], [s, cpu, kb])
+    b[0], b[1], b[2] = min(b[0], s), min(b[1], cpu), min(b[2], kb)
 with open(out, "w") as f:
-    f.write("name,best_seconds,peak_megabytes\n")
-    for name, (s, kb) in best.items():
-        f.write(f"{name},{s:.2f},{kb / 1024:.1f}\n")
-        print(f"  {name:10s} {s:5.2f} s  {kb / 1024:6.1f} MB")
+    f.write("name,best_seconds,best_cpu_seconds,peak_megabytes\n")
+    for name, (s, cpu, kb) in best.items():
+        f.write(f"{name},{s:.2f},{cpu:.2f},{kb / 1024:.1f}\n")
+        print(f"  {name:10s} {s:5.2f} s wall  {cpu:5.2f} s CPU  {kb / 1024:6.1f} MB")
 summary = json.load(open(summary_path)) if os.path.exists(summary_path) else {}
 summary["startup"] = {"load_average": float(load), "rounds": int(rounds),
                       "target_lesson_seconds": 0.15,
-                      "best": {n: {"seconds": s, "megabytes": round(kb / 1024, 1)}
-                               for n, (s, kb) in best.items()}}
+                      "best": {n: {"seconds": s, "cpu_seconds": round(cpu, 2),
+                                   "megabytes": round(kb / 1024, 1)}
+                               for n, (s, cpu, kb) in best.items()}}
 json.dump(summary, open(summary_path, "w"), indent=2)
 PY
 echo "bench/startup.sh: load average $load at the start; figures in $csv and $results/summary.json (startup)"

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -37,7 +38,11 @@ std::vector<std::string> candidates() {
   paths.push_back((fs::path(RAYSTEP_MODULE_INSTALL_DIR) / kModuleFile).string());
 #endif
   paths.push_back(kModuleFile);  // LD_LIBRARY_PATH, the loader's cache
-  return paths;
+  // ../lib and the installed folder relative to bin are often the same place: try it once.
+  std::vector<std::string> once;
+  for (const std::string& path : paths)
+    if (std::find(once.begin(), once.end(), path) == once.end()) once.push_back(path);
+  return once;
 }
 
 struct Loaded {
@@ -47,12 +52,14 @@ struct Loaded {
 
 Loaded load() {
   Loaded loaded;
-  std::vector<std::string> tried;
   for (const std::string& path : candidates()) {
-    // A path that does not exist is not worth a dlopen (nor a line in the message), except the
-    // bare name, which the loader looks up itself.
+    // A path that does not exist is not worth a dlopen, except the bare name, which the
+    // loader looks up itself.
     std::error_code error;
-    if (path.find('/') != std::string::npos && !fs::exists(path, error)) continue;
+    if (path.find('/') != std::string::npos && !fs::exists(path, error)) {
+      loaded.failures += "\n  " + path + ": no such file";
+      continue;
+    }
     void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
       const char* why = ::dlerror();
