@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS (default 60),
-# one after the other; further arguments name the targets to run (default: all five). Seeds: the
+# one after the other; further arguments name the targets to run (default: all six). Seeds: the
 # project's scenes, lessons and broken inputs, fuzz/seeds/, and inputs made here (images by
 # oiiotool, triangles by fuzz/make_bvh_seeds.py, deep nesting).
 #
@@ -19,7 +19,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(scene-loader mesh-import ray-tree-reader texture-load bvh-build)
+[ ${#targets[@]} -gt 0 ] || targets=(scene-loader mesh-import mesh-readers ray-tree-reader texture-load bvh-build)
 ./scripts/install-deps.sh
 [ -f build-fuzz/build.ninja ] || cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
@@ -51,6 +51,20 @@ printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' > "$work/mesh-import/tri.obj"
 printf '\x02OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/mesh-import/tri.off"
 # Texture coordinates that are not numbers: must be refused, not carried on.
 printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nvt nan inf\nvt 1e999 0\nvt 0 0\nf 1/1 2/2 3/3\n' > "$work/mesh-import/nan-uv.obj"
+
+# raystep's own PLY and OBJ readers, in process: the first byte picks the reader (0 PLY, 2 PLY
+# with colours, 1 OBJ; fuzz/mesh_readers_fuzzer.cpp).
+mkdir -p "$work/mesh-readers"
+i=0
+for f in tests/bad-inputs/meshes/*.ply tests/bad-inputs/meshes/*.obj; do
+  [ -e "$f" ] || continue
+  case "$f" in *.obj) b='\x01';; *) b='\x02';; esac
+  { printf "$b"; cat "$f"; } > "$work/mesh-readers/seed$i"; i=$((i + 1))
+done
+printf '\x01v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n' > "$work/mesh-readers/tri.obj"
+printf '\x00ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' > "$work/mesh-readers/tri.ply"
+printf '\x00ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n' > "$work/mesh-readers/tri-binary.ply"
+printf '\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\x03\0\0\0\0\x01\0\0\0\x02\0\0\0' >> "$work/mesh-readers/tri-binary.ply"
 
 # Ray-tree reader: small trees written by raystep trace, and one nested 60,000 levels deep.
 mkdir -p "$work/ray-tree-reader"
