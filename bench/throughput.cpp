@@ -54,7 +54,8 @@ std::vector<std::array<Vec3, 3>> small_triangles(size_t n, unsigned seed) {
 int run_throughput(const Options& opt) {
   const int width = 800, height = 600;
   const int repeats = opt.quick ? 1 : 3;
-  std::cout << "throughput: nearest-hit queries, one thread, " << width << "x" << height << "\n";
+  std::cout << "throughput: nearest-hit queries, one thread, " << width << "x" << height
+            << ", BVH boxes tested with " << bvh_isa_name(pick_bvh_isa()) << "\n";
 
   // The bunny, and what its scene takes before any accelerator is built.
   const size_t rss_empty = current_rss_bytes();
@@ -234,7 +235,10 @@ int run_throughput(const Options& opt) {
   }
   j["build_seconds"] = {
       {"bvh", bstats.build_seconds}, {"spheres", t_spheres}, {"embree", t_embree}};
-  j["bvh"] = {{"nodes", bstats.nodes}, {"leaves", bstats.leaves}, {"depth", bstats.depth}};
+  j["bvh"] = {{"nodes", bstats.nodes},
+              {"leaves", bstats.leaves},
+              {"depth", bstats.depth},
+              {"isa", bvh_isa_name(static_cast<const Bvh&>(*bvh).isa())}};
   j["bvh_build_tris_per_s_bunny"] = bunny_build_rate;
   j["bvh_build_large_triangles"] = big_n;
   j["bvh_build_tris_per_s_large"] = big_build_rate;
@@ -260,7 +264,9 @@ int run_throughput(const Options& opt) {
   Json targets;
   if (mrays["primary"].count("embree")) {
     targets["bvh_vs_embree_primary"] =
-        target(mrays["primary"]["bvh"] / mrays["primary"]["embree"], 0.7);
+        target(mrays["primary"]["bvh"] / mrays["primary"]["embree"], 1.0);
+    targets["bvh_vs_embree_incoherent"] =
+        target(mrays["incoherent"]["bvh"] / mrays["incoherent"]["embree"], 0.7);
   }
   targets["spheres_vs_brute_bunny"] =
       target(mrays["primary"]["spheres"] / mrays["primary"]["brute"], 50.0);

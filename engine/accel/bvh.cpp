@@ -596,7 +596,7 @@ void Bvh::build(const Scene& scene, int threads) {
       const uint32_t t = prims[i].id;
       index_[i] = t;
       const Vec3 a = scene.vertex(t, 0), b = scene.vertex(t, 1), c = scene.vertex(t, 2);
-      tris_[i] = {{a.x, b.x, c.x, a.x}, {a.y, b.y, c.y, a.y}, {a.z, b.z, c.z, a.z}};
+      tris_[i] = {{a.x, b.x, c.x}, {a.y, b.y, c.y}, {a.z, b.z, c.z}};
     }
   });
   stats_.nodes = nodes_.size();

@@ -134,11 +134,11 @@ class Bvh final : public Accelerator {
     uint32_t child[kWidth];  // a node's index, or a leaf: 1 << 31 | first << 4 | (count - 1)
     uint8_t used;            // slots in use, 1 to kWidth
   };
-  // A triangle's corners (the scene's, in the scene's order) by coordinate: x[0..2] are the x
-  // of corners a, b, c, and x[3] repeats a's, so that four lanes of AVX2 hold one coordinate
-  // of the three corners (accel/bvh_leaves.hpp).
-  struct alignas(32) Tri {
-    double x[4], y[4], z[4];
+  // A triangle's corners (the scene's, in the scene's order) by coordinate: x holds the x of
+  // corners a, b, c, so that three lanes of an AVX2 register hold one coordinate of the three
+  // corners (accel/bvh_leaves.hpp). 72 bytes, as three corners are.
+  struct Tri {
+    double x[3], y[3], z[3];
   };
 
   // threads: 0 = as many as TBB gives (the build's top levels split in parallel), 1 = serial.

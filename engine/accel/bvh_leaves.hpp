@@ -6,8 +6,8 @@
 // ray's plane or behind it; the candidates left go through the whole exact test.
 //
 // A triangle's corners are stored by coordinate (Bvh::Tri: the three x, the three y, the three
-// z, each padded to four with a copy of the first corner), so that one row of the ray's frame
-// transforms the three corners in one AVX2 instruction per term. The arithmetic is the
+// z), so that one row of the ray's frame transforms the three corners in one AVX2 instruction
+// per term, three lanes of four (the fourth is loaded as 0 and ignored). The arithmetic is the
 // engine's: in double, m0 * x + m1 * y + m2 * z + m3 left to right, no fused multiply-add, so
 // each transformed coordinate has the same bits as in the scalar test and the candidates are
 // exactly those the scalar test would keep: the BVH's answers stay brute force's.

@@ -197,9 +197,6 @@ TEST(bvh_simd, leaf_pre_test_keeps_every_hit_and_the_same_triangles_in_avx2) {
         t.y[k] = p.y;
         t.z[k] = p.z;
       }
-      t.x[3] = t.x[0];
-      t.y[3] = t.y[0];
-      t.z[3] = t.z[0];
     }
     // Aim at a corner of the first triangle or a point of an edge: rows exactly 0 there.
     const Bvh::Tri& t0 = tris[trial % 16];
