@@ -1,8 +1,8 @@
 // libFuzzer target: a texture file of any content must be loaded or refused with an InputError,
 // as the scene loader does it (read_image with the engine's size limit, core/image.hpp), and a
 // loaded texture must then be sampled by both filters (shading/texture.hpp) without a crash:
-// the nearest filter reads the loaded texels, the mipmap filter reads the file again through
-// OpenImageIO's texture system and builds its MIP levels.
+// the nearest filter reads the loaded texels, the mipmap filter builds raystep's own MIP pyramid
+// from them (shading/mip_pyramid.hpp) and samples it trilinearly.
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -16,8 +16,9 @@
 
 namespace {
 
-// The first byte picks the extension, and with it the reader OpenImageIO tries first: the
-// formats a student is likely to paint a texture in, and a few it reads that are less common.
+// The first byte picks the extension: the formats a student is likely to paint a texture in,
+// and a few less common ones. PNG, PPM, PGM and PFM are read by raystep itself; the others by
+// OpenImageIO, through the image module the engine loads on first need (core/image_module.hpp).
 const char* const kExtensions[] = {".png", ".jpg", ".tif", ".exr", ".hdr", ".bmp",  ".tga", ".ppm",
                                    ".pfm", ".gif", ".psd", ".dds", ".sgi", ".webp", ".ico", ".pgm"};
 constexpr size_t kFormats = sizeof kExtensions / sizeof kExtensions[0];

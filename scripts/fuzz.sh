@@ -93,9 +93,7 @@ python3 fuzz/make_bvh_seeds.py "$work/bvh-build"
 # enough for the deep-nesting seeds (libFuzzer's default cap is near 4 KB).
 declare -A extra=([scene-loader]="-max_len=200000" [ray-tree-reader]="-max_len=200000")
 
-# As in scripts/test-asan.sh: leak checking is off (TBB's and OpenImageIO's process-lifetime
-# caches), and so is new_delete_type_mismatch (OpenImageIO 2.4's own TextureSystem::destroy
-# deletes its object through the abstract base, inside libOpenImageIO).
+# As in scripts/test-asan.sh (which says why): leak checking and new_delete_type_mismatch off.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:new_delete_type_mismatch=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=()
