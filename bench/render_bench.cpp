@@ -164,8 +164,8 @@ int run_render(const Options& opt) {
   j["speedup_2_threads"] = one.render / two.render;
   Json targets;
   targets["speedup_2_threads"] = {{"measured", one.render / two.render},
-                                  {"target", 1.85},
-                                  {"met", one.render / two.render >= 1.85}};
+                                  {"target", 1.9},
+                                  {"met", one.render / two.render >= 1.9}};
 
   if (!on_path("povray")) {
     std::cout << "  povray is not installed: no comparison (apt-get install povray)\n";
@@ -212,7 +212,9 @@ int run_render(const Options& opt) {
         "  povray trace / raystep render: %.2fx; whole runs: %.2fx; mean pixel difference %.3f\n",
         pov.render / one.render, pov.wall / one.wall, diff);
   }
-  std::printf("  raystep 2 threads vs 1: %.2fx\n", one.render / two.render);
+  // The 2-thread figure means something only with both cores free: the load says whether they were.
+  std::printf("  raystep 2 threads vs 1: %.2fx (target 1.9x; load average %.2f)\n",
+              one.render / two.render, load_average());
 
   // What Phong normal interpolation costs (the original: under 3 % of the render): the
   // showcase with every material smooth, then flat, in this process, one thread, bvh.
