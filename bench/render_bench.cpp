@@ -2,90 +2,30 @@
 // raystep renders scenes/showcase.json (shadows, reflections, refraction, depth 5, no
 // anti-aliasing, 800x600); POV-Ray renders the same scene exported by raystep-pov-export as
 // mesh2 objects, with -D +Q8 -A +WT1 (no display, quality 8, no anti-aliasing, one thread).
-// Each program runs three times; the fastest run counts (the machine is shared).
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
+// Each program runs three times; the fastest run counts (the machine is shared). Both run as
+// children through raystep-bench-spawn (bench/child_process.hpp), which measures each alone.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <regex>
-#include <sstream>
 
 #include "accel/factory.hpp"
 #include "bench_common.hpp"
 #include "bench_programs.hpp"
+#include "child_process.hpp"
 #include "core/image.hpp"
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
 #include "shading/texture.hpp"
 
-extern char** environ;
-
 namespace raystep::bench {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RunResult {
-  int exit_code = -1;
-  double wall = 0;
-  double max_rss_mb = 0;
-  std::string output;  // stdout and stderr
-};
-
-// Runs argv in `cwd` with stdout and stderr to a file; waits; reports wall time and peak RSS.
-RunResult run(const std::vector<std::string>& argv, const std::string& cwd,
-              const std::string& log) {
-  RunResult r;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const fs::path old = fs::current_path();
-  fs::current_path(cwd);
-  const double start = now();
-  pid_t pid;
-  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  fs::current_path(old);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) {
-    r.output = "could not start " + argv[0];
-    return r;
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  r.wall = now() - start;
-  r.max_rss_mb = usage.ru_maxrss / 1024.0;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
-  return r;
-}
-
-bool on_path(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return false;
-  std::stringstream ss(path);
-  std::string dir;
-  while (std::getline(ss, dir, ':')) {
-    if (!dir.empty() && access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
-  }
-  return false;
-}
 
 // "rendered 800x600 in 1.23 s with bvh: ..." -> 1.23
 double raystep_seconds(const std::string& out) {
@@ -133,15 +73,16 @@ int run_render(const Options& opt) {
   Best one, two;
   for (int i = 0; i < repeats; ++i) {
     for (int threads : {1, 2}) {
-      const RunResult r = run({opt.raystep, "render", scene, "-o", out + "/showcase-raystep.png",
-                               "--threads", std::to_string(threads)},
-                              root, out + "/raystep.log");
+      const ChildRun r =
+          run_child({opt.raystep, "render", scene, "-o", out + "/showcase-raystep.png", "--threads",
+                     std::to_string(threads)},
+                    root, out + "/raystep.log");
       if (r.exit_code != 0) throw std::runtime_error("raystep failed:\n" + r.output);
       const double s = raystep_seconds(r.output);
-      csv.row({"raystep", std::to_string(threads), std::to_string(i), fmt(r.wall), fmt(s), "",
+      csv.row({"raystep", std::to_string(threads), std::to_string(i), fmt(r.wall_s), fmt(s), "",
                fmt(r.max_rss_mb)});
       Best& b = threads == 1 ? one : two;
-      b.wall = std::min(b.wall, r.wall);
+      b.wall = std::min(b.wall, r.wall_s);
       b.render = std::min(b.render, s);
       b.rss = std::max(b.rss, r.max_rss_mb);
     }
@@ -171,19 +112,20 @@ int run_render(const Options& opt) {
     std::cout << "  povray is not installed: no comparison (apt-get install povray)\n";
     j["povray"] = nullptr;
   } else {
-    const RunResult e =
-        run({opt.exporter, scene, out + "/showcase.pov"}, root, out + "/export.log");
+    const ChildRun e =
+        run_child({opt.exporter, scene, out + "/showcase.pov"}, root, out + "/export.log");
     if (e.exit_code != 0) throw std::runtime_error("raystep-pov-export failed:\n" + e.output);
     Best pov;
     for (int i = 0; i < repeats; ++i) {
-      const RunResult r = run({"povray", "-D", "+Q8", "-A", "+WT1", "+W800", "+H600",
-                               "+Ishowcase.pov", "+Oshowcase-povray.png", "+FN8", "File_Gamma=1.0"},
-                              out, out + "/povray.log");
+      const ChildRun r =
+          run_child({"povray", "-D", "+Q8", "-A", "+WT1", "+W800", "+H600", "+Ishowcase.pov",
+                     "+Oshowcase-povray.png", "+FN8", "File_Gamma=1.0"},
+                    out, out + "/povray.log");
       if (r.exit_code != 0) throw std::runtime_error("povray failed:\n" + r.output);
       const double trace = pov_seconds(r.output, "Trace"), parse = pov_seconds(r.output, "Parse");
-      csv.row({"povray", "1", std::to_string(i), fmt(r.wall), fmt(trace), fmt(parse),
+      csv.row({"povray", "1", std::to_string(i), fmt(r.wall_s), fmt(trace), fmt(parse),
                fmt(r.max_rss_mb)});
-      pov.wall = std::min(pov.wall, r.wall);
+      pov.wall = std::min(pov.wall, r.wall_s);
       pov.render = std::min(pov.render, trace);
       pov.parse = std::min(pov.parse, parse);
       pov.rss = std::max(pov.rss, r.max_rss_mb);
