@@ -629,9 +629,13 @@ inline std::optional<TriangleHit> exact_test(const FrameRows& f, const Bvh::Tri&
 
 }  // namespace
 
+// Always inlined: into traverse_octant_avx2 for AVX2 (so that the box tests inline into it),
+// into traverse_isa for the fallback.
 template <int kOctant, bool kOrdered, bool kAvx2, class OnHit>
-void Bvh::traverse_octant(const RayQuery& query, const BoxRay& r, double t_max,
-                          TraversalCounts& counts, OnHit& on_hit) const {
+__attribute__((always_inline)) inline void Bvh::traverse_octant(const RayQuery& query,
+                                                                const BoxRay& r, double t_max,
+                                                                TraversalCounts& counts,
+                                                                OnHit& on_hit) const {
   const FrameRows frame(query.frame);
   double limit_d = t_max;
   float limit = box_limit(limit_d, r.pad);
@@ -744,10 +748,33 @@ void Bvh::traverse(const RayQuery& query, double t_max, TraversalCounts& counts,
   return traverse_isa<false, kOrdered>(query, r, t_max, counts, on_hit);
 }
 
+template <int kOctant, bool kOrdered, class OnHit>
+void Bvh::traverse_octant_avx2(const RayQuery& query, const BoxRay& r, double t_max,
+                               TraversalCounts& counts, OnHit& on_hit) const {
+  traverse_octant<kOctant, kOrdered, true>(query, r, t_max, counts, on_hit);
+}
+
 // One instance of the traversal per octant and per instruction set, chosen once per ray.
 template <bool kAvx2, bool kOrdered, class OnHit>
 void Bvh::traverse_isa(const RayQuery& query, const BoxRay& r, double t_max,
                        TraversalCounts& counts, OnHit& on_hit) const {
+  if constexpr (kAvx2) {
+    switch (r.octant) {
+#define RAYSTEP_OCTANT(o) \
+  case o:                 \
+    return traverse_octant_avx2<o, kOrdered>(query, r, t_max, counts, on_hit);
+      RAYSTEP_OCTANT(0)
+      RAYSTEP_OCTANT(1)
+      RAYSTEP_OCTANT(2)
+      RAYSTEP_OCTANT(3)
+      RAYSTEP_OCTANT(4)
+      RAYSTEP_OCTANT(5)
+      RAYSTEP_OCTANT(6)
+#undef RAYSTEP_OCTANT
+      default:
+        return traverse_octant_avx2<7, kOrdered>(query, r, t_max, counts, on_hit);
+    }
+  }
   switch (r.octant) {
     case 0:
       return traverse_octant<0, kOrdered, kAvx2>(query, r, t_max, counts, on_hit);

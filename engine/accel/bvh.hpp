@@ -11,8 +11,9 @@
 // The binary tree is then collapsed into an 8-wide one: a node keeps replacing its widest
 // interior child by that child's two children until it has eight, so a ray visits about a
 // third as many nodes, and each visit tests eight boxes at once: with AVX2 instructions when
-// the processor has them, chosen at run time (accel/bvh_boxes.hpp; the build uses no -march),
-// or with a loop the compiler turns into SSE.
+// the processor has them, chosen at run time (accel/bvh_boxes.hpp; the build uses no -march;
+// the whole traversal is compiled twice, for AVX2 and for baseline x86-64), or with a loop
+// the compiler turns into SSE.
 //
 // Layout, for speed with one ray at a time:
 //   - 256-byte nodes, 64-byte aligned: the eight children's boxes in float (rounded outwards),
@@ -119,6 +120,14 @@ BvhIsa pick_bvh_isa();
 
 struct BoxRay;  // the ray as the boxes see it (accel/bvh_boxes.hpp)
 
+// Marks a function compiled for AVX2 alone, whatever the build's flags (run only when
+// cpu_has_avx2() says so).
+#if defined(__x86_64__) || defined(__i386__)
+#define RAYSTEP_TARGET_AVX2 __attribute__((target("avx2")))
+#else
+#define RAYSTEP_TARGET_AVX2
+#endif
+
 class Bvh final : public Accelerator {
  public:
   // Coordinates up to this size give exactly brute force's answers (see "Range" above).
@@ -173,6 +182,11 @@ class Bvh final : public Accelerator {
   template <int kOctant, bool kOrdered, bool kAvx2, class OnHit>
   void traverse_octant(const RayQuery& query, const BoxRay& ray, double t_max,
                        TraversalCounts& counts, OnHit& on_hit) const;
+  // traverse_octant compiled for AVX2 (the box tests inlined into it).
+  template <int kOctant, bool kOrdered, class OnHit>
+  RAYSTEP_TARGET_AVX2 void traverse_octant_avx2(const RayQuery& query, const BoxRay& ray,
+                                                double t_max, TraversalCounts& counts,
+                                                OnHit& on_hit) const;
 
   NodeArray nodes_;
   std::vector<Tri, UninitialisedAllocator<Tri>> tris_;
