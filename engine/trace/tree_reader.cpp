@@ -13,6 +13,7 @@
 #include "core/json_text_check.hpp"
 #include "core/text_position.hpp"
 #include "scene/json_reader.hpp"  // describe_json, json_pointer_token: the engine's wording
+#include "trace/tree_pixel_filler.hpp"
 
 namespace raystep {
 
@@ -353,57 +354,89 @@ RayNode read_ray(const Value& v, std::array<double, 12>* frame, std::array<Vec3,
   return n;
 }
 
+// What is wrong in a sample's references, found on the model: the ray, the member of it (and
+// the element and member inside that) at fault, and what was expected there.
+struct SampleProblem {
+  int ray = 0;
+  const char* member = "";
+  int item = -1;                 // an element of that member, or -1
+  const char* inside = nullptr;  // a member of that element, or none
+  std::string expected;
+};
+
 // The references inside one sample: ids, parents, children, feelers, lights, objects. The
 // spheres are checked once the whole file is read (check_spheres): version 2 lists them last.
-void check_sample(const Value& rays, const Sample& s, const TreeFile& t) {
+// Finds the first problem, so that the fast reader (which only asks whether there is one) and
+// the careful one (which tells it) agree.
+std::optional<SampleProblem> first_problem(const Sample& s, const TreeFile& t) {
   const int n = static_cast<int>(s.rays.size());
   for (int i = 0; i < n; ++i) {
     const RayNode& r = s.rays[i];
-    const Value v = rays.item(i);
-    if (r.id != i) v.at("id").fail("id " + std::to_string(i) + " (a ray's id is its index)");
+    auto at = [&](const char* member, std::string expected, int item = -1,
+                  const char* inside = nullptr) {
+      return SampleProblem{i, member, item, inside, std::move(expected)};
+    };
+    if (r.id != i) return at("id", "id " + std::to_string(i) + " (a ray's id is its index)");
     if (i == 0 && (r.start.parent != -1 || r.start.kind != RayKind::primary)) {
-      v.at("parent").fail("-1 (the first ray of a sample is its primary ray)");
+      return at("parent", "-1 (the first ray of a sample is its primary ray)");
     }
     if (i > 0 && (r.start.parent < 0 || r.start.parent >= n)) {
-      v.at("parent").fail("the id of a ray of this sample (0 to " + std::to_string(n - 1) + ")");
+      return at("parent", "the id of a ray of this sample (0 to " + std::to_string(n - 1) + ")");
     }
     if (i > 0 && r.start.kind == RayKind::primary)
-      v.at("kind").fail("a secondary kind (only ray 0 is primary)");
+      return at("kind", "a secondary kind (only ray 0 is primary)");
     for (size_t c = 0; c < r.children.size(); ++c) {
       const int child = r.children[c];
       if (child >= n || s.rays[child].start.parent != i) {
-        v.at("children").item(c).fail("the id of a ray whose parent is " + std::to_string(i));
+        return at("children", "the id of a ray whose parent is " + std::to_string(i),
+                  static_cast<int>(c));
       }
     }
     for (size_t l = 0; l < r.lights.size(); ++l) {
       const LightRecord& term = r.lights[l];
       if (term.light >= static_cast<int>(t.lights.size())) {
-        v.at("lights").item(l).at("light").fail("a light of the header (0 to " +
-                                                std::to_string(int(t.lights.size()) - 1) + ")");
+        return at("lights",
+                  "a light of the header (0 to " + std::to_string(int(t.lights.size()) - 1) + ")",
+                  static_cast<int>(l), "light");
       }
       if (term.feeler >= n ||
           (term.feeler >= 0 && s.rays[term.feeler].start.kind != RayKind::shadow)) {
-        v.at("lights").item(l).at("feeler").fail("the id of a shadow ray of this sample, or null");
+        return at("lights", "the id of a shadow ray of this sample, or null", static_cast<int>(l),
+                  "feeler");
       }
     }
     if (r.surface) {
-      const Value surface = v.at("surface");
       if (r.surface->object >= t.objects.size()) {
-        surface.at("object").fail("an object of the header (0 to " +
-                                  std::to_string(int(t.objects.size()) - 1) + ")");
+        return at(
+            "surface",
+            "an object of the header (0 to " + std::to_string(int(t.objects.size()) - 1) + ")", -1,
+            "object");
       }
       if (r.surface->material >= t.materials.size()) {
-        surface.at("material")
-            .fail("a material of the header (0 to " + std::to_string(int(t.materials.size()) - 1) +
-                  ")");
+        return at(
+            "surface",
+            "a material of the header (0 to " + std::to_string(int(t.materials.size()) - 1) + ")",
+            -1, "material");
       }
       if (r.surface->triangle >= t.triangle_count) {
-        surface.at("triangle")
-            .fail("a triangle below the header's triangle_count " +
-                  std::to_string(t.triangle_count));
+        return at(
+            "surface",
+            "a triangle below the header's triangle_count " + std::to_string(t.triangle_count), -1,
+            "triangle");
       }
     }
   }
+  return std::nullopt;
+}
+
+// The same, told as an InputError at the value at fault (`rays` is the sample's "rays").
+void check_sample(const Value& rays, const Sample& s, const TreeFile& t) {
+  const auto problem = first_problem(s, t);
+  if (!problem) return;
+  Value at = rays.item(static_cast<size_t>(problem->ray)).at(problem->member);
+  if (problem->item >= 0) at = at.item(static_cast<size_t>(problem->item));
+  if (problem->inside != nullptr) at = at.at(problem->inside);
+  at.fail(problem->expected);
 }
 
 // The header: everything but the pixels and the spheres (options, camera, lights, objects,
@@ -608,52 +641,76 @@ bool has_header(const json& root) {
 // it is complete and then dropped. So memory holds the header and one pixel's values, never
 // the whole document's (about ten times the file). A file whose pixels come before its header
 // (not as the writer puts them) keeps them and is read whole at the end.
+//
+// Reading fast, a pixel's events go instead to a PixelFiller (tree_pixel_filler.hpp) that
+// `begin_direct` gives, which fills the model with no values in between.
 class PixelByPixel {
  public:
   using OnPixel = std::function<bool(json& pixel, size_t index)>;  // false: keep it
+  // The filler for the pixel about to start, or null to build its values.
+  using BeginDirect = std::function<PixelFiller*()>;
+  using OnDirectPixel = std::function<void(PixelTree&& pixel, size_t index)>;
   PixelByPixel(const std::string& file, const std::string& bytes, TreeEncoding encoding,
-               OnPixel on_pixel)
-      : file_(file), bytes_(bytes), encoding_(encoding), on_pixel_(std::move(on_pixel)) {}
+               OnPixel on_pixel, BeginDirect begin_direct = {}, OnDirectPixel on_direct = {})
+      : file_(file),
+        bytes_(bytes),
+        encoding_(encoding),
+        on_pixel_(std::move(on_pixel)),
+        begin_direct_(std::move(begin_direct)),
+        on_direct_(std::move(on_direct)) {}
 
   json& document() { return root_; }
 
   // The parser's events. Inside a ray's "spheres_tested", pairs [id, hit] are packed as they
   // come (see PackedPairs); anything else there unpacks them and is built as usual.
   bool null() {
+    if (direct_) return forward([&] { direct_->null(); });
     if (pairs_.active) pairs_.unpack(*this);
     return add(nullptr);
   }
   bool boolean(bool b) {
+    if (direct_) return forward([&] { direct_->boolean(b); });
     if (pairs_.active && pairs_.boolean(b)) return true;
     if (pairs_.active) pairs_.unpack(*this);
     return add(b);
   }
   bool number_integer(json::number_integer_t x) {
+    if (direct_) return forward([&] { direct_->integer(x); });
     if (pairs_.active) pairs_.unpack(*this);
     return add(x);
   }
   bool number_unsigned(json::number_unsigned_t x) {
+    if (direct_) return forward([&] { direct_->unsigned_integer(x); });
     if (pairs_.active && pairs_.id(x)) return true;
     if (pairs_.active) pairs_.unpack(*this);
     return add(x);
   }
   bool number_float(json::number_float_t x, const std::string&) {
+    if (direct_) return forward([&] { direct_->floating(x); });
     if (pairs_.active) pairs_.unpack(*this);
     return add(x);
   }
   bool string(std::string& s) {
+    if (direct_) return forward([&] { direct_->string(s); });
     if (pairs_.active) pairs_.unpack(*this);
     return add(std::move(s));
   }
   bool binary(json::binary_t&) {
+    if (direct_) throw NotSure{};
     fail_here("a value of the ray-tree schema (numbers, strings, arrays, maps)",
               "a CBOR byte string");
   }
   bool start_object(std::size_t length) {
+    if (direct_) return forward([&] { direct_->start_object(); });
+    if (pixels_ && stack_.back() == pixels_ && begin_direct_ && (direct_ = begin_direct_())) {
+      direct_->start_object();
+      return true;
+    }
     if (pairs_.active) pairs_.unpack(*this);
     return open(json::object(), length);
   }
   bool start_array(std::size_t length) {
+    if (direct_) return forward([&] { direct_->start_array(); });
     if (pairs_.active && pairs_.start()) return true;
     if (pairs_.active) pairs_.unpack(*this);
     if (pixels_ && stack_.size() > 2 && key_ == "spheres_tested" && stack_.back()->is_object()) {
@@ -666,14 +723,17 @@ class PixelByPixel {
     return true;
   }
   bool key(std::string& k) {
+    if (direct_) return forward([&] { direct_->key(k); });
     key_ = std::move(k);
     return true;
   }
   bool end_object() {
+    if (direct_) return forward([&] { direct_->end_object(); });
     if (pairs_.active) pairs_.unpack(*this);
     return close();
   }
   bool end_array() {
+    if (direct_) return forward([&] { direct_->end_array(); });
     if (pairs_.active) {
       if (pairs_.end()) return true;
       if (!pairs_.open) {  // the end of "spheres_tested": all of it was pairs
@@ -697,6 +757,17 @@ class PixelByPixel {
   }
 
  private:
+  // Hands an event to the filler; once its pixel's object has closed, the pixel is done.
+  template <class Event>
+  bool forward(Event&& event) {
+    event();
+    if (direct_->finished()) {
+      on_direct_(direct_->take(), next_pixel_++);
+      direct_ = nullptr;
+    }
+    return true;
+  }
+
   // Places a new value where the parser is: the root, the next element of the open array, or
   // the open object's member just named.
   json* place(json&& v) {
@@ -816,6 +887,9 @@ class PixelByPixel {
   TreeEncoding encoding_;
   PackedPairs pairs_;
   OnPixel on_pixel_;
+  BeginDirect begin_direct_;
+  OnDirectPixel on_direct_;
+  PixelFiller* direct_ = nullptr;  // the filler of the pixel being parsed, when reading fast
   json root_;
   std::vector<json*> stack_;  // the arrays and objects being filled, outermost first
   std::string key_;           // the member of the innermost object being parsed
@@ -823,11 +897,15 @@ class PixelByPixel {
   size_t next_pixel_ = 0;
 };
 
+// Fast: each pixel filled straight from the parser's events, and NotSure at anything
+// doubtful. Careful: each pixel's values built, then read, and every mistake told.
+enum class Reading { fast, careful };
+
 // Reads the document that `run_parser(sax)` parses into a TreeFile, pixel by pixel. `text` is
 // the JSON text (for the line and column of a syntax error), or empty for CBOR.
 template <class RunParser>
-TreeFile read_document(const std::string& file, TreeEncoding encoding, const std::string& text,
-                       RunParser&& run_parser) {
+TreeFile read_document_once(const std::string& file, TreeEncoding encoding, const std::string& text,
+                            RunParser&& run_parser, Reading reading) {
   TreeFile t;
   bool streaming = false, buffered = false;
   const std::string empty_base;
@@ -848,7 +926,26 @@ TreeFile read_document(const std::string& file, TreeEncoding encoding, const std
     t.pixels.push_back(read_pixel(Value(pixel, where), t));
     return true;  // drop it from the document
   };
-  PixelByPixel sax(file, text, encoding, on_pixel);
+  std::optional<PixelFiller> filler;
+  auto begin_direct = [&]() -> PixelFiller* {
+    if (reading == Reading::careful || buffered) return nullptr;
+    if (!streaming) {
+      if (!has_header(*document)) return nullptr;  // the careful way keeps the pixels
+      const Where header{*document, empty_base, file};
+      t = read_header(Value(*document, header), file, encoding);
+      streaming = true;
+    }
+    filler.emplace(t.camera.width, t.camera.height);
+    return &*filler;
+  };
+  auto on_direct = [&](PixelTree&& pixel, size_t index) {
+    for (const Sample& s : pixel.samples) {
+      if (first_problem(s, t)) throw NotSure{};
+    }
+    pixel.where = "/pixels/" + std::to_string(index);
+    t.pixels.push_back(std::move(pixel));
+  };
+  PixelByPixel sax(file, text, encoding, on_pixel, begin_direct, on_direct);
   document = &sax.document();
   try {
     run_parser(sax);
@@ -880,6 +977,19 @@ TreeFile read_document(const std::string& file, TreeEncoding encoding, const std
   return t;
 }
 
+// A good file is read once, fast. Any other is read again, carefully, so that what is wrong
+// in it is told by one reader only, in the same words whichever path found it first.
+template <class RunParser>
+TreeFile read_document(const std::string& file, TreeEncoding encoding, const std::string& text,
+                       RunParser&& run_parser) {
+  try {
+    return read_document_once(file, encoding, text, run_parser, Reading::fast);
+  } catch (const NotSure&) {
+  } catch (const InputError&) {
+  }
+  return read_document_once(file, encoding, text, run_parser, Reading::careful);
+}
+
 }  // namespace
 
 TreeFile parse_tree(const std::string& bytes, const std::string& file) {
@@ -906,10 +1016,11 @@ TreeFile read_tree_file(const std::string& path) {
   if (first.empty() ||
       encoding_of_content(static_cast<unsigned char>(first[0])) == TreeEncoding::json)
     return parse_tree(file.read_all(), path);
-  // CBOR is parsed straight from the file, never held whole in memory.
-  std::ifstream in(file.fd_path(), std::ios::binary);
-  if (!in) throw InputError(path, "", "a ray-tree file that can be read", "cannot open it");
+  // CBOR is parsed straight from the file, never held whole in memory (opened afresh for
+  // each reading).
   return read_document(path, TreeEncoding::cbor, std::string(), [&](PixelByPixel& sax) {
+    std::ifstream in(file.fd_path(), std::ios::binary);
+    if (!in) throw InputError(path, "", "a ray-tree file that can be read", "cannot open it");
     json::sax_parse(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), &sax,
                     json::input_format_t::cbor);
   });
