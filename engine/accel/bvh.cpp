@@ -80,6 +80,11 @@ struct Prim {
     return glm::clamp(lo, -kCentroidLimit, kCentroidLimit) +
            glm::clamp(hi, -kCentroidLimit, kCentroidLimit);
   }
+  // One coordinate of c2(), the same float: for the passes that need only the split axis.
+  float c2(int k) const {
+    return std::clamp(lo[k], -kCentroidLimit, kCentroidLimit) +
+           std::clamp(hi[k], -kCentroidLimit, kCentroidLimit);
+  }
 };
 
 // A double beyond the float range becomes the float infinity on its side, chosen here: the
@@ -177,15 +182,19 @@ class Splitter {
       const float extent = t.cbox.hi[k] - clo[k];
       scale[k] = extent > 0.0f ? bins_n * (1.0f - 1e-6f) / extent : 0.0f;
     }
-    // Clamped before the conversion to int, which must never see a value out of its range.
-    auto bin_of = [&](const Prim& p, int k) {
-      const float f = (p.c2()[k] - clo[k]) * scale[k];
+    // The bin of a centroid coordinate on axis k. Clamped before the conversion to int, which
+    // must never see a value out of its range.
+    auto bin_of = [&](float c2, int k) {
+      const float f = (c2 - clo[k]) * scale[k];
       return f > 0.0f ? static_cast<int>(std::min(f, float(bins_n - 1))) : 0;
     };
+    // The binning pass is the build's hottest loop: each triangle's centroid is formed once
+    // and binned on all three axes.
     for (uint32_t i = t.begin; i < t.end; ++i) {
       const Prim& p = prims_[i];
+      const glm::vec3 c = p.c2();
       for (int k = 0; k < 3; ++k) {
-        Bin& bin = bins[k][bin_of(p, k)];
+        Bin& bin = bins[k][bin_of(c[k], k)];
         bin.box.lo = glm::min(bin.box.lo, p.lo);
         bin.box.hi = glm::max(bin.box.hi, p.hi);
         ++bin.n;
@@ -225,7 +234,7 @@ class Splitter {
     Prim* l = prims_.data() + t.begin;
     Prim* r = prims_.data() + t.end;
     while (l < r) {
-      if (bin_of(*l, k) < best_plane) {
+      if (bin_of(l->c2(k), k) < best_plane) {
         grow(lbox, lc, *l);
         ++l;
       } else {
@@ -290,7 +299,7 @@ class Splitter {
         acc.lo = glm::min(acc.lo, first[order[i - 1]].lo);
         acc.hi = glm::max(acc.hi, first[order[i - 1]].hi);
         // Only between different centroids: equal ones cannot be told apart by a plane.
-        if (!(first[order[i - 1]].c2()[k] < first[order[i]].c2()[k])) continue;
+        if (!(first[order[i - 1]].c2(k) < first[order[i]].c2(k))) continue;
         const float cost = acc.area() * i + right_area[i] * (count - i);
         if (cost < best) {
           best = cost;
@@ -313,7 +322,7 @@ class Splitter {
   }
 
   static bool before(const Prim& a, const Prim& b, int k) {
-    const float ca = a.c2()[k], cb = b.c2()[k];
+    const float ca = a.c2(k), cb = b.c2(k);
     return ca < cb || (ca == cb && a.id < b.id);
   }
 

@@ -55,6 +55,7 @@
 #include <vector>
 
 #include "accel/accelerator.hpp"
+#include "core/large_arrays.hpp"
 
 namespace raystep {
 
@@ -77,7 +78,8 @@ struct AlignedAllocator {
 };
 
 // Leaves the elements of a vector uninitialised on resize (the build writes every one, and on
-// a large scene zeroing them first costs as much as writing them).
+// a large scene zeroing them first costs as much as writing them), and puts a large vector in
+// huge pages (core/large_arrays.hpp: fewer page faults while the build first writes it).
 template <class T>
 struct UninitialisedAllocator : std::allocator<T> {
   template <class U>
@@ -87,6 +89,12 @@ struct UninitialisedAllocator : std::allocator<T> {
   UninitialisedAllocator() = default;
   template <class U>
   UninitialisedAllocator(const UninitialisedAllocator<U>&) {}
+  T* allocate(size_t n) {
+    static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__, "the heap's alignment must do");
+    if (n > size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(allocate_large_array(n * sizeof(T)));
+  }
+  void deallocate(T* p, size_t n) noexcept { free_large_array(p, n * sizeof(T)); }
   template <class U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
