@@ -30,8 +30,11 @@ install(TARGETS raystep_engine EXPORT raystepTargets
 #   everything but glm (scripts/test-install.sh checks it; the library still links the others
 #   and the config finds them):
 #   scene/json_reader.hpp (nlohmann/json), the scene reader's and the ray-tree reader's helper;
+# - accel/bvh_boxes.hpp and accel/bvh_leaves.hpp, the BVH traversal's box and triangle tests,
+#   written in AVX2 intrinsics (<immintrin.h>): the inside of the BVH, which no program built on
+#   the library calls;
 # - accel/embree_accelerator.hpp when the library was built without Embree: nothing defines it.
-set(internal_headers scene/json_reader.hpp)
+set(internal_headers scene/json_reader.hpp accel/bvh_boxes.hpp accel/bvh_leaves.hpp)
 if(NOT RAYSTEP_ENGINE_HAS_EMBREE)
   list(APPEND internal_headers accel/embree_accelerator.hpp)
 endif()
