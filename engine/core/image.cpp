@@ -110,6 +110,11 @@ bool can_write_image(const std::string& path) {
          std::end(kModuleWritable);
 }
 
+float code_value(float light, Transfer transfer) {
+  const double clamped = std::clamp(static_cast<double>(light), 0.0, 1.0);
+  return static_cast<float>(transfer == Transfer::srgb ? srgb_encode(clamped) : clamped);
+}
+
 void write_image(const std::string& path, const Image& image, const ImageEncoding& encoding) {
   const std::vector<int> depths = bit_depths(path);
   const int bits = encoding.bits == 0 ? depths.front() : encoding.bits;
@@ -126,15 +131,13 @@ void write_image(const std::string& path, const Image& image, const ImageEncodin
   // writer. The file's tag tells every reader (and read_image) which curve to undo.
   const bool light = holds_light(path, bits);
   const bool srgb = encoding.transfer == Transfer::srgb;
+  // raystep's own writers encode value by value (code_value); OpenImageIO is handed codes.
   Image encoded;
-  if (!light) {
+  if (!light && writer == Writer::module) {
     encoded = image;
-    for (float& v : encoded.data()) {
-      const double clamped = std::clamp(static_cast<double>(v), 0.0, 1.0);
-      v = static_cast<float>(srgb ? srgb_encode(clamped) : clamped);
-    }
+    for (float& v : encoded.data()) v = code_value(v, encoding.transfer);
   }
-  const Image& pixels = light ? image : encoded;
+  const Image& pixels = light || writer != Writer::module ? image : encoded;
   // The module is loaded before the temporary file is made: a missing module leaves nothing.
   const RaystepImageModule* module =
       writer == Writer::module ? &image_module("writing " + path + " (a " + ext + " file)")
@@ -145,7 +148,7 @@ void write_image(const std::string& path, const Image& image, const ImageEncodin
       write_png(temp.path(), pixels, bits, encoding.transfer, path);
       break;
     case Writer::pnm:
-      write_pnm(temp.path(), pixels, bits, path);
+      write_pnm(temp.path(), pixels, bits, encoding.transfer, path);
       break;
     case Writer::pfm:
       write_pfm(temp.path(), pixels, path);

@@ -35,4 +35,9 @@ Image allocate_image(const std::string& path, const HeaderClaim& claim);
 // Turns the file's codes into light, in place.
 void decode_to_light(std::vector<float>& rgb, const FileCurve& curve);
 
+// One channel of light as the code value an integer file stores, in [0,1] before rounding:
+// clamped, then encoded by the curve. The PNG and PPM writers call it value by value, so that
+// no encoded copy of the whole image is made (at 800x600 that copy was 5.8 MB).
+float code_value(float light, Transfer transfer);
+
 }  // namespace raystep

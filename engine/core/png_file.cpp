@@ -185,7 +185,7 @@ StoredImage read_png(const InputFile& file, const ClaimCheck& check) {
   return out;
 }
 
-void write_png(const std::string& path, const Image& codes, int bits, Transfer transfer,
+void write_png(const std::string& path, const Image& image, int bits, Transfer transfer,
                const std::string& shown_path) {
   Png p;
   p.writing = true;
@@ -199,13 +199,13 @@ void write_png(const std::string& path, const Image& codes, int bits, Transfer t
 
   // The codes, rounded to the nearest of 255 or 65535 steps; 16 bits big-endian.
   const int bytes_per = bits == 16 ? 2 : 1;
-  const size_t row_bytes = static_cast<size_t>(codes.width()) * 3 * bytes_per;
-  std::vector<png_byte> bytes(row_bytes * codes.height());
-  std::vector<png_bytep> rows(codes.height());
+  const size_t row_bytes = static_cast<size_t>(image.width()) * 3 * bytes_per;
+  std::vector<png_byte> bytes(row_bytes * image.height());
+  std::vector<png_bytep> rows(image.height());
   const double top = bits == 16 ? 65535.0 : 255.0;
-  const std::vector<float>& v = codes.data();
+  const std::vector<float>& v = image.data();
   for (size_t i = 0; i < v.size(); ++i) {
-    const long code = std::lround(std::clamp(double(v[i]), 0.0, 1.0) * top);
+    const long code = std::lround(std::clamp(double(code_value(v[i], transfer)), 0.0, 1.0) * top);
     if (bits == 16) {
       bytes[2 * i] = png_byte(code >> 8);
       bytes[2 * i + 1] = png_byte(code & 0xff);
@@ -213,9 +213,9 @@ void write_png(const std::string& path, const Image& codes, int bits, Transfer t
       bytes[i] = png_byte(code);
     }
   }
-  for (int y = 0; y < codes.height(); ++y) rows[y] = bytes.data() + row_bytes * y;
+  for (int y = 0; y < image.height(); ++y) rows[y] = bytes.data() + row_bytes * y;
   const bool written =
-      write_rows(p, rows.data(), codes.width(), codes.height(), bits, transfer == Transfer::srgb);
+      write_rows(p, rows.data(), image.width(), image.height(), bits, transfer == Transfer::srgb);
   const bool closed = std::fclose(p.file) == 0;
   p.file = nullptr;
   if (!written || !closed) {

@@ -15,10 +15,11 @@ namespace raystep {
 // gAMA (1.0: light itself), or none (sRGB, what every viewer assumes).
 StoredImage read_png(const InputFile& file, const ClaimCheck& check);
 
-// Writes `codes` (RGB in [0,1], already encoded by the curve `transfer`) to the file `path` as
-// an RGB PNG of 8 or 16 bits, rounding to the nearest code, tagged with an sRGB chunk (and its
-// gAMA and cHRM) or gAMA 1.0 for linear codes. Throws InputError naming `shown_path`.
-void write_png(const std::string& path, const Image& codes, int bits, Transfer transfer,
+// Writes the light `image` to the file `path` as an RGB PNG of 8 or 16 bits: each value
+// encoded by the curve `transfer` (code_value, core/image_codec.hpp) and rounded to the nearest
+// code, the file tagged with an sRGB chunk (and its gAMA and cHRM) or gAMA 1.0 for linear
+// codes. Throws InputError naming `shown_path`.
+void write_png(const std::string& path, const Image& image, int bits, Transfer transfer,
                const std::string& shown_path);
 
 }  // namespace raystep

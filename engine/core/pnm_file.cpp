@@ -125,15 +125,15 @@ StoredImage read_pnm(const InputFile& file, const ClaimCheck& check) {
   return out;
 }
 
-void write_pnm(const std::string& path, const Image& codes, int bits,
+void write_pnm(const std::string& path, const Image& image, int bits, Transfer transfer,
                const std::string& shown_path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   const int top = bits == 16 ? 65535 : 255;
-  out << "P6\n" << codes.width() << " " << codes.height() << "\n" << top << "\n";
+  out << "P6\n" << image.width() << " " << image.height() << "\n" << top << "\n";
   std::string bytes;
-  bytes.reserve(codes.data().size() * (bits / 8));
-  for (const float v : codes.data()) {
-    const long code = std::lround(std::clamp(double(v), 0.0, 1.0) * top);
+  bytes.reserve(image.data().size() * (bits / 8));
+  for (const float v : image.data()) {
+    const long code = std::lround(std::clamp(double(code_value(v, transfer)), 0.0, 1.0) * top);
     if (bits == 16) bytes += static_cast<char>(code >> 8);
     bytes += static_cast<char>(code & 0xff);
   }

@@ -14,9 +14,10 @@ namespace raystep {
 // Reads the opened PNM `file`; `check` sees the header's claim before pixels are allocated.
 StoredImage read_pnm(const InputFile& file, const ClaimCheck& check);
 
-// Writes `codes` (RGB in [0,1], already encoded) to `path` as a binary PPM (P6) of 8 or 16
-// bits, rounding to the nearest code. Throws InputError naming `shown_path`.
-void write_pnm(const std::string& path, const Image& codes, int bits,
+// Writes the light `image` to `path` as a binary PPM (P6) of 8 or 16 bits: each value encoded
+// by the curve `transfer` (code_value, core/image_codec.hpp) and rounded to the nearest code.
+// Throws InputError naming `shown_path`.
+void write_pnm(const std::string& path, const Image& image, int bits, Transfer transfer,
                const std::string& shown_path);
 
 }  // namespace raystep
