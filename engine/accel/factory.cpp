@@ -20,7 +20,7 @@ bool have_embree() {
 }
 
 std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scene,
-                                               TriangleTest test, bool nearest_first) {
+                                               TriangleTest test, bool nearest_first, int threads) {
   switch (kind) {
     case AccelKind::automatic:
     case AccelKind::brute:
@@ -28,7 +28,7 @@ std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scen
     case AccelKind::spheres:
       return std::make_unique<SphereTree>(scene, test, nearest_first);
     case AccelKind::bvh:
-      return std::make_unique<Bvh>(scene);
+      return std::make_unique<Bvh>(scene, threads);
     case AccelKind::embree:
 #ifdef RAYSTEP_HAVE_EMBREE
       return std::make_unique<EmbreeAccelerator>(scene);

@@ -29,7 +29,7 @@ AccelKind resolve_accel(const RenderOptions& o) {
 
 std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, const RenderOptions& o) {
   const TriangleTest test = Tracer::triangle_test_for(o.stage);
-  return build_accelerator(resolve_accel(o), scene, test, o.sphere_tree_nearest_first);
+  return build_accelerator(resolve_accel(o), scene, test, o.sphere_tree_nearest_first, o.threads);
 }
 
 Image render_image(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
