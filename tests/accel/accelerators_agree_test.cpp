@@ -27,6 +27,7 @@
 #include "core/frame.hpp"
 #include "scene/build.hpp"
 #include "scene/scene.hpp"
+#include "support/random_triangles.hpp"
 
 namespace raystep {
 namespace {
@@ -62,30 +63,9 @@ Scene sphere_scene() {
   return build_scene(d);
 }
 
+// Sizes from 10^-3 to 10^-0.3: from specks to triangles crossing half the cube.
 Scene random_triangles_scene(int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::uniform_real_distribution<double> size(-3.0, -0.3);  // log10 of the triangle's size
-  InlineMesh mesh;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 c(u(rng), u(rng), u(rng));
-    const double s = std::pow(10.0, size(rng));
-    const auto base = static_cast<uint32_t>(mesh.vertices.size());
-    for (int k = 0; k < 3; ++k) mesh.vertices.push_back(c + s * Vec3(u(rng), u(rng), u(rng)));
-    mesh.triangles.push_back({base, base + 1, base + 2});
-  }
-  SceneDescription d;
-  d.materials.push_back({});
-  d.materials.back().material.name = "m";
-  ObjectDescription o;
-  o.geometry = mesh;
-  o.material = "m";
-  d.objects.push_back(o);
-  d.camera.position = Vec3(0.2, 0.3, 3.5);
-  d.camera.look_at = Vec3(0.0);
-  d.camera.width = 120;
-  d.camera.height = 90;
-  return build_scene(d);
+  return test::random_triangles_scene(n, seed, -3.0, -0.3, 120, 90);
 }
 
 Scene bunny_scene() {

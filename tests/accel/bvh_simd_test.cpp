@@ -25,6 +25,7 @@
 #include "scene/build.hpp"
 #include "scene/scene.hpp"
 #include "support/random.hpp"
+#include "support/random_triangles.hpp"
 
 namespace raystep {
 namespace {
@@ -39,28 +40,7 @@ RayQuery query(const Vec3& origin, const Vec3& direction) {
 }
 
 Scene random_triangles(int n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0), size(-2.5, -0.5);
-  InlineMesh mesh;
-  for (int i = 0; i < n; ++i) {
-    const Vec3 c(u(rng), u(rng), u(rng));
-    const double s = std::pow(10.0, size(rng));
-    const auto base = static_cast<uint32_t>(mesh.vertices.size());
-    for (int k = 0; k < 3; ++k) mesh.vertices.push_back(c + s * Vec3(u(rng), u(rng), u(rng)));
-    mesh.triangles.push_back({base, base + 1, base + 2});
-  }
-  SceneDescription d;
-  d.materials.push_back({});
-  d.materials.back().material.name = "m";
-  ObjectDescription o;
-  o.geometry = mesh;
-  o.material = "m";
-  d.objects.push_back(o);
-  d.camera.position = Vec3(0.2, 0.3, 3.5);
-  d.camera.look_at = Vec3(0.0);
-  d.camera.width = 40;
-  d.camera.height = 30;
-  return build_scene(d);
+  return test::random_triangles_scene(n, seed, -2.5, -0.5, 40, 30);
 }
 
 // A node whose eight boxes are random, with float corners.

@@ -41,13 +41,19 @@ Scene three_sheets() {
   return s;
 }
 
-TEST(blocker_order, an_opaque_stop_lists_its_blockers_nearest_first) {
-  const Scene s = three_sheets();
-  const BruteForce brute(s, TriangleTest::frame);
+// A feeler from (0.1, 0.2, 0) along +z, through all three sheets, as far as z = 10.
+RayQuery feeler_through_the_sheets() {
   RayQuery q;
   q.frame = Frame::from_ray(Vec3(0.1, 0.2, 0.0), Vec3(0, 0, 1));
   q.ray = Ray{q.frame.world_origin(), glm::normalize(q.frame.world_direction())};
   q.t_max = 10.0;
+  return q;
+}
+
+TEST(blocker_order, an_opaque_stop_lists_its_blockers_nearest_first) {
+  const Scene s = three_sheets();
+  const BruteForce brute(s, TriangleTest::frame);
+  RayQuery q = feeler_through_the_sheets();
   TraversalCounts counts;
   const FeelerResult r =
       cast_feeler(s, brute, TransparencyModel::simple, TriangleTest::frame, q, counts, nullptr);
@@ -67,10 +73,7 @@ TEST(blocker_order, an_opaque_stop_lists_its_blockers_nearest_first) {
 TEST(blocker_order, unlisted_blockers_change_no_transmittance) {
   const Scene s = three_sheets();
   const BruteForce brute(s, TriangleTest::frame);
-  RayQuery q;
-  q.frame = Frame::from_ray(Vec3(0.1, 0.2, 0.0), Vec3(0, 0, 1));
-  q.ray = Ray{q.frame.world_origin(), glm::normalize(q.frame.world_direction())};
-  q.t_max = 10.0;
+  RayQuery q = feeler_through_the_sheets();
   TraversalCounts counts;
   const FeelerResult stopped = cast_feeler(s, brute, TransparencyModel::simple, TriangleTest::frame,
                                            q, counts, nullptr, false);
