@@ -10,7 +10,6 @@
 #include <fstream>
 #include <sstream>
 
-
 extern char** environ;
 
 namespace raystep::bench {
