@@ -129,7 +129,7 @@ int run_compare(const Options& opt) {
   for (const char* program : {"povray", "tachyon"}) {
     if (!on_path(program))
       throw std::runtime_error(std::string(program) +
-                               " is not installed (apt-get install povray tachyon)");
+                               " is not installed (scripts/install-deps.sh installs it)");
   }
   const std::string out = fs::absolute(opt.out).string();
   const std::string folder = out + "/compare";

@@ -16,8 +16,8 @@ packages=(
   libgtest-dev
   # inspector (VTK 9 needs an X display: Debian's build has no EGL/OSMesa)
   libvtk9-dev xvfb xauth libgl1-mesa-dri
-  # meshes, reference renderer, plots
-  glmark2-data povray gnuplot-nox
+  # meshes, the reference renderers of the benchmarks (bench/README.md), plots
+  glmark2-data povray tachyon gnuplot-nox
   # tests: JSON Schema validation of scene files and ray trees
   python3-jsonschema
   # raystep-mpi (docs/distributed.md): Open MPI, its mpirun and headers
