@@ -9,7 +9,7 @@
 #   memory   the peak, less the peak of the one-triangle PLY rendered at 800x600 (the libraries'
 #            baseline, the image and every fixed cost), per triangle
 # Best of several rounds, interleaved, with the load average printed beside the figures.
-# Targets (issue: fast from the command to the file): import >= 5 M triangles/s (PLY and OBJ),
+# Targets (docs/experiments.md, section 2): import >= 5 M triangles/s (PLY and OBJ),
 # 1 M triangles whole <= 1.5 s, <= 200 bytes per triangle, peak at 832k below Tachyon's 192 MB.
 #   bench/import.sh [--quick]   (--quick: 70k and 832k only, one round)
 # Writes bench/results/import.csv and the "import" object of bench/results/summary.json.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The student's edit-to-picture cycle (issue: at most 15 s on a 2-core machine): for each lesson,
+# The student's edit-to-picture cycle (target: at most 15 s on a 2-core machine): for each lesson,
 # a change to its student.cpp (touched, so that it is compiled again) followed by
 # ./scripts/lesson.sh NN -- build, checks, both pictures, the comparison and the trees -- timed
 # from the command to its last line. Writes bench/results/lesson_cycle.csv and prints a table.

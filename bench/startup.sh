@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The whole process, from the command to the file, of what people run most (issue: fast from the
-# command to the file; target: a lesson's scene at 320x240 in <= 0.15 s, and --help and a bad
+# The whole process, from the command to the file, of what people run most (the target,
+# docs/experiments.md section 2: a lesson's scene at 320x240 in <= 0.15 s, and --help and a bad
 # input never waiting for the image library):
 #   lesson NN   `raystep render lessons/NN-*/scene.json --width 320 --height 240 -o X.png`
 #   help        `raystep --help`

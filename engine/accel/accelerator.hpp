@@ -38,7 +38,8 @@ struct Hit {
   uint32_t triangle = 0;
 };
 
-// Told what a search looked at: the inspector draws the spheres a ray tested (issue: ray tree).
+// Told what a search looked at: the ray tree records, and the inspector draws, the spheres a
+// ray tested.
 class TraversalObserver {
  public:
   virtual ~TraversalObserver() = default;
