@@ -187,7 +187,9 @@ TEST(bvh_simd, leaf_pre_test_keeps_every_hit_and_the_same_triangles_in_avx2) {
     const FrameRows f(q.frame);
     const uint32_t count = 1 + trial % 16;
     const uint32_t scalar = leaf_candidates_scalar(f, tris, count);
-    if (avx2) ASSERT_EQ(leaf_candidates_avx2(f, tris, count), scalar) << "trial " << trial;
+    if (avx2) {
+      ASSERT_EQ(leaf_candidates_avx2(f, tris, count), scalar) << "trial " << trial;
+    }
     // Never drops a triangle the engine's frame test hits.
     for (uint32_t k = 0; k < count; ++k) {
       const Vec3 a(tris[k].x[0], tris[k].y[0], tris[k].z[0]);
