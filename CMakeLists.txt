@@ -44,6 +44,10 @@ endif()
 add_subdirectory(engine)
 # OpenImageIO behind a module the engine loads on demand (engine/core/image_module.hpp).
 add_subdirectory(oiio_module)
+# Embree, likewise, behind a module loaded for --accel embree (engine/accel/embree_module.hpp).
+if(RAYSTEP_ENGINE_HAS_EMBREE)
+  add_subdirectory(embree_module)
+endif()
 add_subdirectory(cli)
 add_subdirectory(student)
 add_subdirectory(distributed)

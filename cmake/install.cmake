@@ -18,6 +18,10 @@ install(TARGETS ${programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONEN
 # OpenImageIO's module (oiio_module/), which the programs load from ../lib (CMAKE_INSTALL_LIBDIR
 # relative to the bin folder) the first time a file needs a format raystep does not read itself.
 install(TARGETS raystep_oiio LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime)
+# Embree's module (embree_module/), loaded from the same place for --accel embree.
+if(RAYSTEP_ENGINE_HAS_EMBREE)
+  install(TARGETS raystep_embree LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT Runtime)
+endif()
 
 # The engine. Its INSTALL_INTERFACE include directory is include/raystep (engine/CMakeLists.txt),
 # so the headers keep including each other as "core/color.hpp".
@@ -33,11 +37,9 @@ install(TARGETS raystep_engine EXPORT raystepTargets
 # - accel/bvh_boxes.hpp and accel/bvh_leaves.hpp, the BVH traversal's box and triangle tests,
 #   written in AVX2 intrinsics (<immintrin.h>): the inside of the BVH, which no program built on
 #   the library calls;
-# - accel/embree_accelerator.hpp when the library was built without Embree: nothing defines it.
-set(internal_headers scene/json_reader.hpp accel/bvh_boxes.hpp accel/bvh_leaves.hpp)
-if(NOT RAYSTEP_ENGINE_HAS_EMBREE)
-  list(APPEND internal_headers accel/embree_accelerator.hpp)
-endif()
+# - accel/embree_module.hpp, the interface between the engine and its Embree module.
+set(internal_headers scene/json_reader.hpp accel/bvh_boxes.hpp accel/bvh_leaves.hpp
+    accel/embree_module.hpp)
 set(header_excludes)
 foreach(header ${internal_headers})
   string(REPLACE "." "\\." pattern "/${header}$")

@@ -9,7 +9,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(assimp REQUIRED)
 find_package(TBB REQUIRED)
 
-set(folders core scene geometry optics shading shadows accel render trace plugins)
+set(folders core scene geometry optics shading shadows accel render trace plugins live)
 set(sources)
 foreach(folder ${folders})
   file(GLOB folder_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -18,10 +18,11 @@ endforeach()
 # `--version` prints the project VERSION (core/version.cpp); only that file is given it.
 set_source_files_properties(core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RAYSTEP_VERSION=\"${PROJECT_VERSION}\";RAYSTEP_OIIO_VERSION=\"${OpenImageIO_VERSION}\"")
-# Where the image module is looked for besides the program's own folder and ../lib: the library
-# folder of the installation, relative to its bin folder and absolute (core/image_module.cpp).
+# Where the modules (OpenImageIO's, Embree's) are looked for besides the program's own folder and
+# ../lib: the library folder of the installation, relative to its bin folder and absolute
+# (core/loadable_module.cpp).
 file(RELATIVE_PATH module_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
-set_source_files_properties(core/image_module.cpp PROPERTIES COMPILE_DEFINITIONS
+set_source_files_properties(core/loadable_module.cpp PROPERTIES COMPILE_DEFINITIONS
   "RAYSTEP_MODULE_FROM_BINDIR=\"${module_from_bindir}\";RAYSTEP_MODULE_INSTALL_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}\"")
 
 set(embree_found OFF)
@@ -32,7 +33,7 @@ if(RAYSTEP_WITH_EMBREE)
   endif()
 endif()
 if(NOT embree_found)
-  list(FILTER sources EXCLUDE REGEX "accel/embree_accelerator\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "accel/embree_module\\.cpp$")
 endif()
 
 add_library(raystep_engine STATIC ${sources})
@@ -48,9 +49,11 @@ target_link_libraries(raystep_engine
   PUBLIC glm::glm
   PRIVATE PNG::PNG ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json assimp::assimp TBB::tbb)
 if(embree_found)
-  target_link_libraries(raystep_engine PRIVATE embree)
+  # Embree itself is linked into the module the engine loads for --accel embree
+  # (accel/embree_module.hpp, embree_module/); the engine reads only its version header.
+  target_include_directories(raystep_engine PRIVATE $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(raystep_engine PRIVATE RAYSTEP_HAVE_EMBREE=1)
 endif()
 message(STATUS "raystep: Embree accelerator ${embree_found}")
-# The install rules (cmake/install.cmake) install the Embree header and ask for Embree only then.
+# The top level builds and installs the Embree module only then.
 set(RAYSTEP_ENGINE_HAS_EMBREE ${embree_found} PARENT_SCOPE)

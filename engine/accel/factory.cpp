@@ -4,16 +4,14 @@
 
 #include "accel/brute_force.hpp"
 #include "accel/bvh.hpp"
+#include "accel/embree_module.hpp"
 #include "accel/sphere_tree.hpp"
-#ifdef RAYSTEP_HAVE_EMBREE
-#include "accel/embree_accelerator.hpp"
-#endif
 
 namespace raystep {
 
 bool have_embree() {
 #ifdef RAYSTEP_HAVE_EMBREE
-  return true;
+  return embree_module_loads();
 #else
   return false;
 #endif
@@ -31,7 +29,7 @@ std::unique_ptr<Accelerator> build_accelerator(AccelKind kind, const Scene& scen
       return std::make_unique<Bvh>(scene, threads);
     case AccelKind::embree:
 #ifdef RAYSTEP_HAVE_EMBREE
-      return std::make_unique<EmbreeAccelerator>(scene);
+      return make_embree_accelerator(scene);
 #else
       throw std::runtime_error(
           "this build of raystep has no Embree (install libembree-dev and rebuild)");

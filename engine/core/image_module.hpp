@@ -5,10 +5,8 @@
 // (oiio_module/), which the engine loads (dlopen) the first time a file needs it. A lesson's
 // render to PNG, --help and a bad scene never load it.
 //
-// The module is found, in this order: the file RAYSTEP_IMAGE_MODULE names; beside the running
-// program, or in ../lib from it (the build tree, build/bin and build/lib) or in the installed
-// library folder relative to it; the library folder of the installation the engine was built
-// for; the dynamic loader's own search path.
+// The module is found as every module of raystep is (core/loadable_module.hpp), the
+// environment variable RAYSTEP_IMAGE_MODULE naming it first.
 //
 // The module's interface is plain C (a table of functions), so the module and the engine
 // share no C++ types; this header is all they share.

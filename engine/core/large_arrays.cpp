@@ -9,7 +9,9 @@ namespace raystep {
 
 namespace {
 constexpr size_t kHugePage = size_t{2} << 20;
-}
+// Arrays of at least this many bytes are placed in huge pages (core/large_arrays.hpp).
+constexpr size_t kLargeArrayBytes = size_t{16} << 20;
+}  // namespace
 
 void* allocate_large_array(size_t bytes) {
   if (bytes < kLargeArrayBytes) return ::operator new(bytes);

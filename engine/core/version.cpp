@@ -33,7 +33,7 @@ std::vector<std::pair<std::string, std::string>> engine_library_versions() {
       {"TBB", dotted(TBB_VERSION_MAJOR, TBB_VERSION_MINOR, TBB_VERSION_PATCH)},
   };
 #ifdef RAYSTEP_HAVE_EMBREE
-  v.push_back({"Embree", RTC_VERSION_STRING});
+  v.push_back({"Embree", RTC_VERSION_STRING " (loaded on demand)"});
 #endif
   v.push_back({"nlohmann-json", dotted(NLOHMANN_JSON_VERSION_MAJOR, NLOHMANN_JSON_VERSION_MINOR,
                                        NLOHMANN_JSON_VERSION_PATCH)});

@@ -368,7 +368,7 @@ TEST(accelerators_agree, random_triangles_all_hits) {
 
 // Embree's high-quality build uses spatial splits: a triangle may sit in several leaves, and the
 // filter function that collects a feeler's hits is then called once per copy. all_hits must
-// still report each triangle once (engine/accel/embree_accelerator.cpp).
+// still report each triangle once (embree_module/embree_accelerator.cpp).
 TEST(accelerators_agree, embree_all_hits_reports_each_triangle_once) {
   if (!have_embree()) GTEST_SKIP() << "this build has no Embree";
   size_t repeated = 0;

@@ -1,4 +1,4 @@
-#include "accel/embree_accelerator.hpp"
+#include "embree_accelerator.hpp"
 
 #include <embree3/rtcore.h>
 

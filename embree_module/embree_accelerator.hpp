@@ -1,6 +1,8 @@
 #pragma once
 // Embree 3 as an accelerator: the professional reference the BVH is measured against
-// (bench/), and an option for final renders (--accel embree). Built only when Embree is found.
+// (bench/), and an option for final renders (--accel embree). Built only when Embree is found,
+// into the module libraystep_embree.so that the engine loads when a run asks for it
+// (accel/embree_module.hpp).
 #include <memory>
 
 #include "accel/accelerator.hpp"
