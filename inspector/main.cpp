@@ -2,7 +2,8 @@
 // `raystep trace` writes, loads the scene it names with the engine, and shows the rays, hit
 // points, normals, lights, camera and bounding spheres; clicking the rendered image traces
 // another pixel. Headless: --screenshot and --export-vtp. With --compare, a second tree of the
-// same pixel (the student's) is drawn over the first in its own style.
+// same pixel (the student's) is drawn over the first in its own style. With --live SCENE, the
+// original program's interactive window instead (docs/live.md, inspector/live/).
 
 #include <vtkVersionMacros.h>
 
@@ -23,6 +24,8 @@
 #include "core/whole_number.hpp"
 #include "display.hpp"
 #include "export_vtp.hpp"
+#include "live/live_main.hpp"
+#include "render/stage.hpp"
 #include "scene_link.hpp"
 #include "stage_timing.hpp"
 #include "trace/tree_reader.hpp"
@@ -64,7 +67,37 @@ struct Args {
   double zoom = 1.0;
   std::vector<std::string> hide;
   std::string label = "the engine's";
+  // --live SCENE (docs/live.md) and its hooks; run_live takes them in the command line's order.
+  std::string live;
+  std::string stage;
+  std::vector<std::string> save_scene, save_image;
 };
+
+// The live mode's hooks in the order they were given (CLI11 records each occurrence).
+LiveArgs live_args(const CLI::App& app, const Args& a) {
+  LiveArgs l;
+  l.scene = a.live;
+  l.size = app.count("--size") > 0 ? a.size : "";
+  l.stage = a.stage;
+  size_t press = 0, click = 0, save_scene = 0, save_image = 0;
+  for (const CLI::Option* o : app.parse_order()) {
+    // check_name, not get_name: the hooks are in the hidden group, whose names read "".
+    auto name_is = [&](const char* name) { return o->check_name(name); };
+    if (name_is("--press") && press < a.press.size())
+      l.steps.push_back({LiveStep::press, a.press[press++]});
+    else if (name_is("--click-at") && click < a.click_at.size())
+      l.steps.push_back({LiveStep::click, a.click_at[click++]});
+    else if (name_is("--save-scene") && save_scene < a.save_scene.size())
+      l.steps.push_back({LiveStep::save_scene, a.save_scene[save_scene++]});
+    else if (name_is("--save-image") && save_image < a.save_image.size())
+      l.steps.push_back({LiveStep::save_image, a.save_image[save_image++]});
+    else if (name_is("--screenshot"))
+      l.steps.push_back({LiveStep::screenshot, a.screenshot});
+    else if (name_is("--print-panel"))
+      l.steps.push_back({LiveStep::print_panel, ""});
+  }
+  return l;
+}
 
 // --kind: "all", or one kind of ray.
 std::vector<std::string> kind_choices() {
@@ -278,7 +311,16 @@ int main(int argc, char** argv) {
       },
       "Print the version of raystep and of the libraries it uses, and exit");
   Args a;
-  app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`")->required();
+  app.add_option("tree", a.tree, "Ray-tree JSON written by `raystep trace`");
+  app.add_option("--live", a.live,
+                 "Open this scene live: move the camera, the scene and the lights, switch stages "
+                 "and options, and watch the image follow (docs/live.md); no TREE.json");
+  app.add_option("--stage", a.stage, "With --live: the stage to start at (default shadows)")
+      ->check(cli::one_of(stage_names()));
+  app.add_option("--save-scene", a.save_scene,
+                 "With --live, headless: save the scene as it is now (as raystep's --save-scene)");
+  app.add_option("--save-image", a.save_image,
+                 "With --live, headless: save the final image (as raystep render -o)");
   app.add_option("--scene", a.scene, "Scene file (default: the one the tree names)");
   app.add_option("--pixel-index", a.pixel_index,
                  "Which of the tree's pixels to choose (0 = the first); a tree of several is "
@@ -353,6 +395,18 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   try {
+    if (!a.live.empty()) {
+      if (!a.tree.empty())
+        throw InputError("command line", "--live", "a scene and no TREE.json",
+                         "\"" + a.tree + "\"");
+      return run_live(live_args(app, a));
+    }
+    if (a.tree.empty())
+      throw InputError("command line", "TREE.json", "a ray-tree file (or --live SCENE)", "none");
+    for (const char* live_only : {"--stage", "--save-scene", "--save-image"}) {
+      if (app.count(live_only) > 0)
+        throw InputError("command line", live_only, "--live SCENE beside it", "no --live");
+    }
     return run(a);
   } catch (const InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
