@@ -1,10 +1,13 @@
 // The original's camera and scene moves (SPEC 8) work the same from the scene file and from
 // the command line, and survive a save/load round trip.
+#include "scene/moves.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "core/error.hpp"
 #include "core/image.hpp"
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
@@ -92,6 +95,50 @@ TEST(scene_moves, command_line_flags_equal_the_same_moves_in_the_file) {
               saved = read_image(dir + "/saved.exr");
   EXPECT_EQ(test::compare_images(flags, file, 1e-5, dir + "/flags-vs-file.png").pixels_over, 0);
   EXPECT_EQ(test::compare_images(flags, saved, 0.0, dir + "/flags-vs-saved.png").pixels_over, 0);
+}
+
+// apply_moves is the engine's (scene/moves.hpp), shared by the flags and the live mode's keys.
+TEST(scene_moves, apply_moves_appends_the_object_steps_and_stores_the_moved_camera) {
+  SceneDescription d = parse_scene_description(scene_text("", ""), "m.json");
+  SceneMoves m;
+  m.objects = {"ball"};
+  m.rotate_y = 30;
+  m.translate = {0, 1, 0};
+  m.turn_right = 8;
+  EXPECT_TRUE(m.moves_objects());
+  EXPECT_TRUE(m.moves_camera());
+  const Camera before = make_camera(d.camera);
+  apply_moves(m, d);
+  ASSERT_EQ(d.objects[0].transform.size(), 2u);
+  EXPECT_EQ(d.objects[0].transform[0].kind, TransformStep::Kind::rotate_y);
+  EXPECT_EQ(d.objects[0].transform[0].degrees, 30.0);
+  EXPECT_EQ(d.objects[0].transform[1].kind, TransformStep::Kind::translate);
+  EXPECT_TRUE(d.objects[1].transform.empty());  // the floor was not named
+  EXPECT_FALSE(d.camera.look_at.has_value());
+  Camera expected = before;
+  expected.turn_right(8 * 3.14159265358979323846 / 180.0);
+  ASSERT_TRUE(d.camera.direction.has_value());
+  EXPECT_EQ(*d.camera.direction, expected.forward);
+  EXPECT_EQ(d.camera.up, expected.up);
+  EXPECT_FALSE(SceneMoves{}.moves_objects());
+  EXPECT_FALSE(SceneMoves{}.moves_camera());
+}
+
+TEST(scene_moves, an_unknown_object_is_named_as_the_option_that_gave_it) {
+  SceneDescription d = parse_scene_description(scene_text("", ""), "m.json");
+  SceneMoves m;
+  m.objects = {"ghost"};
+  m.scale = 2;
+  try {
+    apply_moves(m, d);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "command line");
+    EXPECT_EQ(e.place(), "--object");
+    EXPECT_EQ(e.expected(), "the name of an object in the scene");
+    EXPECT_EQ(e.found(), "\"ghost\"");
+  }
+  EXPECT_TRUE(d.objects[0].transform.empty());  // nothing moved
 }
 
 }  // namespace
