@@ -1,16 +1,10 @@
 #include "render/renderer.hpp"
 
-#include <tbb/blocked_range2d.h>
-#include <tbb/combinable.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
+#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <mutex>
-#include <thread>
 
 #include "accel/factory.hpp"
+#include "render/pixel_pass.hpp"
 
 namespace raystep {
 
@@ -35,61 +29,18 @@ std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, const RenderOp
 Image render_image(const Scene& scene, const Accelerator& accel, const RenderOptions& options,
                    const TextureSampler& textures, RenderStats* stats,
                    const RenderControl& control) {
-  const int width = scene.camera.width, height = scene.camera.height;
-  Image image(width, height);
+  Image image(scene.camera.width, scene.camera.height);
   const Tracer tracer(scene, accel, options, textures);
   const auto start = std::chrono::steady_clock::now();
-
-  const int threads = options.threads > 0
-                          ? options.threads
-                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  tbb::task_arena arena(threads);
-  tbb::combinable<RayCounts> counts;
-  std::atomic<int> rows_done{0};  // counted in tile rows' worth of pixels
-  std::atomic<int64_t> pixels_done{0};
-  std::atomic<uint64_t> rays_done{0};
-  std::mutex report_mutex;
-  std::vector<std::pair<int, int>> bad;
-  constexpr int kTile = 16;
-
-  arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range2d<int>(0, height, kTile, 0, width, kTile),
-        [&](const tbb::blocked_range2d<int>& r) {
-          if (control.cancel && control.cancel->load(std::memory_order_relaxed)) return;
-          RayCounts& local = counts.local();
-          const uint64_t rays_before = local.total();
-          for (int y = r.rows().begin(); y < r.rows().end(); ++y) {
-            for (int x = r.cols().begin(); x < r.cols().end(); ++x) {
-              const Color c = tracer.pixel(x, y, local);
-              if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || c.r < 0 ||
-                  c.g < 0 || c.b < 0) {
-                std::lock_guard lock(report_mutex);
-                bad.emplace_back(x, y);
-              }
-              image.set(x, y, c);
-            }
-          }
-          const uint64_t rays = rays_done += local.total() - rays_before;
-          const int64_t done = pixels_done += int64_t(r.rows().size()) * r.cols().size();
-          if (control.progress) {
-            const int rows = static_cast<int>(done / width);
-            std::unique_lock lock(report_mutex, std::try_to_lock);
-            if (lock.owns_lock() && rows > rows_done.load()) {
-              rows_done = rows;
-              control.progress(rows, height, rays);
-            }
-          }
-        },
-        tbb::simple_partitioner());
-  });
-
+  // Every pixel, once: the grid of step 1 (render/pixel_pass.hpp).
+  PixelPassResult pass =
+      trace_pixel_pass(tracer, render_threads(options), PixelGrid{}, image, control);
   if (stats) {
     stats->seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    stats->counts = counts.combine([](RayCounts a, const RayCounts& b) { return a += b; });
-    std::sort(bad.begin(), bad.end());
-    stats->bad_pixels = std::move(bad);
+    stats->counts = pass.counts;
+    std::sort(pass.bad_pixels.begin(), pass.bad_pixels.end());
+    stats->bad_pixels = std::move(pass.bad_pixels);
     stats->cancelled = control.cancel && control.cancel->load();
   }
   return image;

@@ -1,5 +1,6 @@
 #pragma once
-// Renders a whole image: the pixels are cut into 16x16 tiles that TBB hands to the threads.
+// Renders a whole image: the pixels are cut into 16x16 tiles that TBB hands to the threads
+// (render/pixel_pass.hpp, the loop render_progressive shares).
 // Each pixel depends on nothing but the scene, so the image is the same bit for bit whatever
 // the number of threads or the order the tiles are done in.
 #include <atomic>
