@@ -36,7 +36,8 @@ class LiveScene {
   // neither; an object move rebuilds the scene and accelerator; an options change rebuilds the
   // accelerator only when the accelerator kind (resolved) changes -- or the triangle test or
   // sphere order it was built for --, the sampler when the texture filter changes). Throws
-  // InputError as build_scene does; the state is then as before the changes.
+  // InputError as build_scene does; the scene, accelerator and sampler are then those of the
+  // last prepare that succeeded, and the changes stay pending.
   void prepare();
   const Scene& scene() const;
   const Accelerator& accelerator() const;
