@@ -44,6 +44,9 @@ endif()
 add_subdirectory(engine)
 # OpenImageIO behind a module the engine loads on demand (engine/core/image_module.hpp).
 add_subdirectory(oiio_module)
+# assimp, in the program raystep-mesh-import that the engine runs as a child
+# (engine/scene/mesh_import.hpp).
+add_subdirectory(mesh_importer)
 # Embree, likewise, behind a module loaded for --accel embree (engine/accel/embree_module.hpp).
 if(RAYSTEP_ENGINE_HAS_EMBREE)
   add_subdirectory(embree_module)
@@ -64,6 +67,13 @@ endif()
 if(RAYSTEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# Every program that may import a mesh needs raystep-mesh-import built beside it.
+foreach(program raystep raystep-student raystep-inspect raystep-mpi raystep-bench raystep_tests
+        raystep_inspect_tests fuzz-scene-loader)
+  if(TARGET ${program})
+    add_dependencies(${program} raystep-mesh-import)
+  endif()
+endforeach()
 if(RAYSTEP_INSTALL)
   include(cmake/install.cmake)
 endif()

@@ -8,7 +8,9 @@ set(RAYSTEP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/raystep
 
 # The programs people run. raystep-bench is not installed: it measures the engine from a source
 # tree and writes its results into bench/results there (bench/README.md).
-set(programs raystep raystep-student)
+# raystep-mesh-import is not run by people but by raystep, as a child, for the mesh formats
+# raystep does not read itself (scene/mesh_import.hpp): it is installed beside the others.
+set(programs raystep raystep-student raystep-mesh-import)
 foreach(program raystep-inspect raystep-pov-export)
   if(TARGET ${program})
     list(APPEND programs ${program})

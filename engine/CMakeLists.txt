@@ -6,6 +6,8 @@ find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# assimp is not linked either: it runs in the program raystep-mesh-import (mesh_importer/), a
+# child process (scene/mesh_import.hpp). Only its version is read here, for --version.
 find_package(assimp REQUIRED)
 find_package(TBB REQUIRED)
 
@@ -17,7 +19,10 @@ foreach(folder ${folders})
 endforeach()
 # `--version` prints the project VERSION (core/version.cpp); only that file is given it.
 set_source_files_properties(core/version.cpp PROPERTIES
-  COMPILE_DEFINITIONS "RAYSTEP_VERSION=\"${PROJECT_VERSION}\";RAYSTEP_OIIO_VERSION=\"${OpenImageIO_VERSION}\"")
+  COMPILE_DEFINITIONS "RAYSTEP_VERSION=\"${PROJECT_VERSION}\";RAYSTEP_OIIO_VERSION=\"${OpenImageIO_VERSION}\";RAYSTEP_ASSIMP_VERSION=\"${assimp_VERSION}\"")
+# Where raystep-mesh-import is looked for besides the program's own folder (scene/mesh_import.cpp).
+set_source_files_properties(scene/mesh_import.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RAYSTEP_INSTALL_BINDIR=\"${CMAKE_INSTALL_FULL_BINDIR}\"")
 # Where the modules (OpenImageIO's, Embree's) are looked for besides the program's own folder and
 # ../lib: the library folder of the installation, relative to its bin folder and absolute
 # (core/loadable_module.cpp).
@@ -47,7 +52,7 @@ target_compile_features(raystep_engine PUBLIC cxx_std_20)
 set_target_properties(raystep_engine PROPERTIES EXPORT_NAME engine)
 target_link_libraries(raystep_engine
   PUBLIC glm::glm
-  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json assimp::assimp TBB::tbb)
+  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json TBB::tbb)
 if(embree_found)
   # Embree itself is linked into the module the engine loads for --accel embree
   # (accel/embree_module.hpp, embree_module/); the engine reads only its version header.

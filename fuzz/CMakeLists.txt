@@ -13,3 +13,5 @@ foreach(target fuzz-scene-loader fuzz-mesh-import fuzz-mesh-readers fuzz-texture
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# It calls assimp in its own process (mesh_importer/assimp_import.hpp).
+target_link_libraries(fuzz-mesh-import PRIVATE raystep_assimp_import)

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "assimp_import.hpp"
 #include "core/error.hpp"
 #include "fuzz_input_file.hpp"
 #include "scene/mesh_import.hpp"

@@ -11,7 +11,8 @@ if(NOT RAYSTEP_BUILD_BENCH)
   list(FILTER test_sources EXCLUDE REGEX "/cli/looks_like_povray_test\\.cpp$")
 endif()
 add_executable(raystep_tests ${test_sources})
-target_link_libraries(raystep_tests PRIVATE raystep::engine GTest::gtest GTest::gtest_main)
+target_link_libraries(raystep_tests PRIVATE raystep::engine raystep_assimp_import GTest::gtest
+                                            GTest::gtest_main)
 target_include_directories(raystep_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 # Where the tests find the repository (scenes, lessons), the built binaries, and a scratch folder.
 target_compile_definitions(raystep_tests PRIVATE

@@ -1,6 +1,5 @@
 #include "core/version.hpp"
 
-#include <assimp/version.h>
 #include <oneapi/tbb/version.h>
 
 #include <algorithm>
@@ -29,7 +28,7 @@ const char* raystep_version() { return RAYSTEP_VERSION; }
 std::vector<std::pair<std::string, std::string>> engine_library_versions() {
   std::vector<std::pair<std::string, std::string>> v = {
       {"OpenImageIO", RAYSTEP_OIIO_VERSION " (loaded on demand)"},
-      {"assimp", dotted(aiGetVersionMajor(), aiGetVersionMinor(), aiGetVersionPatch())},
+      {"assimp", RAYSTEP_ASSIMP_VERSION " (in raystep-mesh-import)"},
       {"TBB", dotted(TBB_VERSION_MAJOR, TBB_VERSION_MINOR, TBB_VERSION_PATCH)},
   };
 #ifdef RAYSTEP_HAVE_EMBREE

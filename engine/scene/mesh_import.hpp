@@ -4,11 +4,13 @@
 //   .obj, geometry only         raystep's own reader (scene/obj_reader.hpp), in this process
 //   .obj with its materials     assimp, in the sandbox (its MTL, textures, vertex colours)
 //   OFF, 3DS, STL, glTF, ...    assimp, in the sandbox
+// ("in the sandbox": in the program raystep-mesh-import, run as a child process)
 // Either way, all meshes of the file are merged into one object; polygons are triangulated
 // (fanned, in our readers), and vertices that repeat (same position, normal and uv, and
 // colour when colours are read) are joined, so the mesh shares its corners.
 #include <string>
 
+#include "core/input_file.hpp"
 #include "scene/mesh.hpp"
 #include "scene/mesh_material.hpp"
 
@@ -35,13 +37,14 @@ enum class MeshSurfaces { ignored, imported };
 ImportedMesh import_mesh(const std::string& path, int64_t max_triangles, int timeout_seconds = 60,
                          MeshSurfaces surfaces = MeshSurfaces::ignored);
 
-// The same in this process, with no protection: for tests of the import itself.
-ImportedMesh import_mesh_in_process(const std::string& path, int64_t max_triangles,
-                                    MeshSurfaces surfaces = MeshSurfaces::ignored);
+// Whether raystep's own readers read this file (the table above), and their reading of it.
+bool own_reader_reads(const std::string& path, MeshSurfaces surfaces);
+ImportedMesh read_with_own_reader(const InputFile& file, int64_t max_triangles,
+                                  MeshSurfaces surfaces);
 
-// Through assimp, in this process, whatever the format: for tests that compare our own readers
-// with it.
-ImportedMesh import_mesh_with_assimp(const std::string& path, int64_t max_triangles,
-                                     MeshSurfaces surfaces = MeshSurfaces::ignored);
+// assimp itself is linked into none of raystep's programs but raystep-mesh-import
+// (mesh_importer/), which import_mesh runs in its sandbox: its libraries would cost every run
+// 3.3 MB of memory and their share of the loading time. mesh_importer/assimp_import.hpp has
+// the in-process imports the tests use.
 
 }  // namespace raystep

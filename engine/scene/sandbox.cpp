@@ -110,16 +110,23 @@ std::string memory_words(int64_t budget) {
   return "its memory limit of " + byte_count_words(budget) + " (scene/sandbox.hpp)";
 }
 
-[[noreturn]] void run_child(int fd, const std::string& path,
-                            const std::function<ImportedMesh()>& import, int64_t memory_bytes) {
-  // Quiet (importers print their own complaints), limited, and gone at the end without
-  // running the parent's exit handlers.
+// Quiet (importers print their own complaints) and limited.
+void quiet_and_limited(int64_t memory_bytes) {
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) {
     ::dup2(null, STDOUT_FILENO);
     ::dup2(null, STDERR_FILENO);
   }
   limit_memory(memory_bytes);
+}
+
+}  // namespace
+
+[[noreturn]] void answer_as_child(int fd, const std::string& path,
+                                  const std::function<ImportedMesh()>& import,
+                                  int64_t memory_bytes) {
+  // Gone at the end without running the parent's exit handlers.
+  quiet_and_limited(memory_bytes);
   try {
     send(fd, import());
   } catch (const InputError& e) {
@@ -134,6 +141,8 @@ std::string memory_words(int64_t budget) {
   ::close(fd);
   ::_exit(0);
 }
+
+namespace {
 
 // ---- The parent's side ------------------------------------------------------------------
 
@@ -280,21 +289,23 @@ int wait_for(pid_t pid) {
   return status;
 }
 
-}  // namespace
-
-ImportedMesh run_sandboxed(const std::string& path, const std::function<ImportedMesh()>& import,
-                           int timeout_seconds, int64_t memory_bytes) {
+// Forks a child that runs `child` (which never returns) with the writing end of a pipe, and
+// reads its answer. Without a pipe or a child, `unprotected` is run here instead.
+ImportedMesh run_child_process(const std::string& path, const std::function<void(int fd)>& child,
+                               const std::function<ImportedMesh()>& unprotected,
+                               int timeout_seconds, int64_t memory_bytes) {
   int fds[2];
-  if (::pipe(fds) != 0) return import();  // no pipe: import here, unprotected
+  if (::pipe(fds) != 0) return unprotected();
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    return import();
+    return unprotected();
   }
   if (pid == 0) {
     ::close(fds[0]);
-    run_child(fds[1], path, import, memory_bytes);
+    child(fds[1]);
+    ::_exit(0);
   }
   ::close(fds[1]);
 
@@ -328,6 +339,46 @@ ImportedMesh run_sandboxed(const std::string& path, const std::function<Imported
   if (answer.error) throw *answer.error;
   if (answer.mesh) return std::move(*answer.mesh);
   throw InputError(path, "", expected, "the importer stopped without an answer");
+}
+
+}  // namespace
+
+ImportedMesh run_sandboxed(const std::string& path, const std::function<ImportedMesh()>& import,
+                           int timeout_seconds, int64_t memory_bytes) {
+  return run_child_process(
+      path, [&](int fd) { answer_as_child(fd, path, import, memory_bytes); }, import,
+      timeout_seconds, memory_bytes);
+}
+
+ImportedMesh run_program_sandboxed(const std::string& path, const std::string& program,
+                                   const std::vector<std::string>& arguments, int timeout_seconds,
+                                   int64_t memory_bytes) {
+  // Everything the child needs is made before the fork: between fork and exec a child of a
+  // process with threads should do as little as it can.
+  std::vector<std::string> words = {program};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  words.push_back("");  // the pipe's number, known in the child
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  const std::string cannot_start = "the importer could not be started as " + program +
+                                   " (raystep-mesh-import, installed beside raystep)";
+  auto child = [&](int fd) {
+    words.back() = std::to_string(fd);
+    argv[argv.size() - 2] = words.back().data();
+    quiet_and_limited(memory_bytes);
+    if (program.find('/') != std::string::npos)
+      ::execv(program.c_str(), argv.data());
+    else
+      ::execvp(program.c_str(), argv.data());
+    send(fd, InputError(path, "", "a mesh the importer can read",
+                        cannot_start + ": " + std::strerror(errno)));
+  };
+  auto unprotected = [&]() -> ImportedMesh {
+    throw InputError(path, "", "a mesh the importer can read",
+                     cannot_start + ": no process could be made for it");
+  };
+  return run_child_process(path, child, unprotected, timeout_seconds, memory_bytes);
 }
 
 }  // namespace raystep

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "scene/mesh_material.hpp"
 
@@ -26,5 +27,20 @@ constexpr int64_t kImportMemoryBytes = int64_t{12} << 30;  // 12 GiB
 ImportedMesh run_sandboxed(const std::string& path, const std::function<ImportedMesh()>& import,
                            int timeout_seconds = kImportTimeoutSeconds,
                            int64_t memory_bytes = kImportMemoryBytes);
+
+// The same, the child being another program: `program` (a path, or a name looked up in PATH)
+// run with `arguments` and, after them, the number of the file descriptor it must answer on
+// through answer_as_child. This is how assimp is run: only raystep-mesh-import links it
+// (scene/mesh_import.hpp).
+ImportedMesh run_program_sandboxed(const std::string& path, const std::string& program,
+                                   const std::vector<std::string>& arguments,
+                                   int timeout_seconds = kImportTimeoutSeconds,
+                                   int64_t memory_bytes = kImportMemoryBytes);
+
+// The child's side: limits the process to `memory_bytes` more than it has, sends the mesh
+// `import` returns, or its error, through `fd`, and ends the process.
+[[noreturn]] void answer_as_child(int fd, const std::string& path,
+                                  const std::function<ImportedMesh()>& import,
+                                  int64_t memory_bytes = kImportMemoryBytes);
 
 }  // namespace raystep

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "assimp_import.hpp"
 #include "core/error.hpp"
 #include "support/paths.hpp"
 

@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "assimp_import.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "scene/mesh_import.hpp"

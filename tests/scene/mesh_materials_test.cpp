@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "assimp_import.hpp"
 #include "core/error.hpp"
 #include "core/image.hpp"
 #include "render/options.hpp"

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <random>
 
+#include "assimp_import.hpp"
 #include "core/error.hpp"
 #include "scene/mesh_import.hpp"
 #include "support/paths.hpp"
