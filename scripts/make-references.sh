@@ -40,6 +40,10 @@ echo "docs/images/inspector-closeup-tir.png"
 xvfb-run -a ./build/bin/raystep-inspect out/glass.json --focus 2 --spheres none --opacity 0.15 --hide legend --size 960x600 --screenshot docs/images/inspector-closeup-glass.png >/dev/null
 echo "docs/images/inspector-closeup-glass.png"
 
+# The live window (docs/live.md): the command the page gives, lesson 5's spot cone over the image.
+xvfb-run -a ./build/bin/raystep-inspect --live lessons/05-shading/scene.json --size 960x720 --press l --press N --press minus --press minus --screenshot docs/images/live-lesson5.png >/dev/null
+echo "docs/images/live-lesson5.png"
+
 # The picture of each lesson's classic mistake (section 4): the README's own raystep-student
 # render command, with the picture written into the lesson's folder.
 for readme in lessons/*/README.md; do

@@ -1,10 +1,11 @@
 // The chosen light over the live image (docs/live.md#the-light-panel): a cross where the light
-// is, and for a spot its cone -- the circle its edge makes one light-to-eye half-distance along
-// its axis, and four lines from the light to that circle -- projected with the scene's camera
+// is, and for a spot its cone -- the circle its edge makes as far along its axis as the scene's
+// centre lies, and four lines from the light to that circle -- projected with the scene's camera
 // onto the image, so a student sees where the edit moves the light and what the cone covers.
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -57,7 +58,11 @@ void LiveWindow::Impl::update_light_overlay() {
       const vtkIdType id = to_window(*at);
       verts->InsertNextCell(1, &id);
     }
-    const double size = 0.5 * glm::length(l.position - camera.position);
+    const Scene& scene = session.live().scene();
+    Vec3 centre(0.0);
+    for (const Vertex& v : scene.vertices) centre += v.position;
+    if (!scene.vertices.empty()) centre /= double(scene.vertices.size());
+    const double size = std::max(0.5 * glm::length(l.position - camera.position), 1e-6);
     for (int k = 0; k < 3; ++k) {  // a small cross, a fiftieth of the distance each way
       Vec3 e(0.0);
       e[k] = size / 25;
@@ -68,9 +73,12 @@ void LiveWindow::Impl::update_light_overlay() {
       const Vec3 side =
           glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0)));
       const Vec3 other = glm::cross(axis, side);
-      const double radius = size * std::tan(std::min(l.cone, 89.0 * std::numbers::pi / 180));
+      // As far along the axis as the scene's centre, so the circle lies about where the light
+      // falls; at least a tenth of the distance to the eye, for a spot aimed away from it all.
+      const double along = std::max(glm::dot(centre - l.position, axis), 0.2 * size);
+      const double radius = along * std::tan(std::min(l.cone, 89.0 * std::numbers::pi / 180));
       auto rim = [&](double a) {
-        return l.position + size * axis + radius * (std::cos(a) * side + std::sin(a) * other);
+        return l.position + along * axis + radius * (std::cos(a) * side + std::sin(a) * other);
       };
       for (int i = 0; i < kCircleSegments; ++i) {
         const double a = 2 * std::numbers::pi * i / kCircleSegments;

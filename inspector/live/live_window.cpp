@@ -103,10 +103,8 @@ LiveWindow::Impl::Impl(LiveSession& s, const LiveWindowOptions& o) : session(s),
   renderer->AddActor2D(help_text);
   status->GetTextProperty()->SetVerticalJustificationToTop();
   menu_text->GetTextProperty()->SetVerticalJustificationToTop();
-  menu_text->GetTextProperty()->SetJustificationToRight();
   note_text->GetTextProperty()->SetJustificationToRight();
   help_text->GetTextProperty()->SetVerticalJustificationToCentered();
-  help_text->GetTextProperty()->SetJustificationToCentered();
 
   vtkNew<vtkPolyDataMapper2D> lines;
   lines->SetInputData(light_lines);
@@ -218,11 +216,20 @@ void LiveWindow::Impl::layout() {
   cam->SetViewUp(0, 1, 0);
   cam->SetParallelScale(size[1] / (2.0 * f.scale));
   renderer->ResetCameraClippingRange();
+  // The texts as they are now, then placed by their sizes: the status line top left, the menu
+  // under it on the right, the light panel bottom left, the note bottom right, the help centred.
+  update_texts();
+  double status_size[2] = {0, 0}, menu_size[2] = {0, 0}, help_size[2] = {0, 0};
+  status->GetSize(renderer, status_size);
+  menu_text->GetSize(renderer, menu_size);
+  help_text->GetSize(renderer, help_size);
   status->SetDisplayPosition(8, size[1] - 8);
   panel->SetDisplayPosition(8, 8);
-  menu_text->SetDisplayPosition(size[0] - 8, size[1] - 8);
+  menu_text->SetDisplayPosition(std::max(8, static_cast<int>(size[0] - 8 - menu_size[0])),
+                                std::max(8, static_cast<int>(size[1] - 16 - status_size[1])));
   note_text->SetDisplayPosition(size[0] - 8, 8);
-  help_text->SetDisplayPosition(size[0] / 2, size[1] / 2);
+  help_text->SetDisplayPosition(std::max(8, static_cast<int>((size[0] - help_size[0]) / 2)),
+                                size[1] / 2);
   update_light_overlay();
 }
 
