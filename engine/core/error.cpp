@@ -5,7 +5,9 @@ namespace raystep {
 namespace {
 std::string compose(const std::string& file, const std::string& place, const std::string& expected,
                     const std::string& found) {
-  std::string message = file.empty() ? std::string("<input>") : file;
+  // A real path is at most PATH_MAX (4096) bytes; a longer "file" was read from an input (a
+  // ray tree's scene member), and the message must not grow with it.
+  std::string message = file.empty() ? std::string("<input>") : excerpt(file, 4096);
   if (!place.empty()) message += ": at " + place;
   message += ": expected " + expected;
   if (!found.empty()) message += ", found " + found;

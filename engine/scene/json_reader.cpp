@@ -163,6 +163,19 @@ std::string JsonReader::non_empty_string() const {
   return s;
 }
 
+std::string JsonReader::file_name() const {
+  std::string s = non_empty_string();
+  if (s.size() > static_cast<size_t>(limits::kMaxPathBytes)) {
+    fail("a file name of at most " + std::to_string(limits::kMaxPathBytes) + " bytes",
+         "a string of " + std::to_string(s.size()) + " bytes");
+  }
+  if (const auto nul = s.find('\0'); nul != std::string::npos) {
+    fail("a file name without a NUL byte (\\u0000)",
+         "one after \"" + excerpt(s.substr(0, nul)) + "\"");
+  }
+  return s;
+}
+
 Vec3 JsonReader::vec3() const {
   if (!j_.is_array() || j_.size() != 3) fail("an array of 3 numbers [x, y, z]");
   auto e = elements(3);

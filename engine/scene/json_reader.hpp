@@ -40,6 +40,9 @@ class JsonReader {
   bool boolean() const;
   std::string string() const;
   std::string non_empty_string() const;
+  // A file's name (a mesh, a texture): non-empty, at most limits::kMaxPathBytes, and without
+  // a NUL byte ("\u0000" in JSON), which would cut the name short where the system reads it.
+  std::string file_name() const;
   Vec3 vec3() const;          // [x, y, z], each finite and within limits
   Vec3 nonzero_vec3() const;  // the same, not (0, 0, 0)
   Color color() const;        // [r, g, b], each in [0, 1]

@@ -17,6 +17,7 @@ constexpr int kMaxCylinderSegments = 100000;
 constexpr double kMaxCoordinate = 1e9;         // any position or size, in world units
 constexpr double kMaxRefractionIndex = 1e6;    // above 10000 means "metal" (SPEC 4)
 constexpr double kMaxTextureCoordinate = 1e6;  // u and v, inline or in a mesh file
+constexpr int kMaxPathBytes = 4096;  // a file name in a scene: PATH_MAX, all the system opens
 
 // Input files (core/input_file.hpp): only regular files, and at most this large, so that a
 // 2 GB sparse file is refused by its size before a byte of it is read.

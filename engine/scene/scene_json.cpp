@@ -139,7 +139,7 @@ MaterialDescription read_material(const JsonReader& r) {
   m.kt = r.number_or("kt", m.kt, 0.0, 1.0);
   m.phong = r.number_or("phong", m.phong, 0.0, 10000.0);
   m.smooth = r.boolean_or("smooth", m.smooth);
-  if (auto t = r.get("texture")) d.texture = t->non_empty_string();
+  if (auto t = r.get("texture")) d.texture = t->file_name();
   // Energy bounds (docs/scene-format.md): the local terms take at most everything, leaving
   // Part = 1 - Ka - Kd - Ks >= 0 for the quality model; Kr + Kt share at most everything.
   constexpr double slack = 1e-9;
@@ -318,7 +318,7 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   if (auto mesh = r.get("mesh")) {
     if (mesh->has("file")) {
       mesh->warn_unknown({"file"});
-      o.geometry = MeshFile{mesh->at("file").non_empty_string()};
+      o.geometry = MeshFile{mesh->at("file").file_name()};
     } else if (mesh->has("vertices")) {
       o.geometry = read_inline_mesh(*mesh);
     } else {
