@@ -5,12 +5,15 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <string_view>
+#include <system_error>
 
 #include "command_line_errors.hpp"
 #include "core/error.hpp"
 #include "render/material_warnings.hpp"
 #include "scene/build.hpp"
 #include "scene/limits.hpp"
+#include "scene/mesh_named_files.hpp"
 #include "scene/scene_json.hpp"
 
 namespace raystep::cli {
@@ -122,8 +125,15 @@ std::vector<RunFile> input_files(const SceneDescription& d) {
   std::vector<RunFile> files = {{d.file, "the scene file"}};
   for (size_t i = 0; i < d.objects.size(); ++i) {
     if (const auto* f = std::get_if<MeshFile>(&d.objects[i].geometry)) {
-      files.push_back({resolve_scene_path(d, f->path),
-                       "a mesh of the scene (/objects/" + std::to_string(i) + "/mesh/file)"});
+      const std::string mesh = resolve_scene_path(d, f->path);
+      const std::string place = "/objects/" + std::to_string(i) + "/mesh/file";
+      files.push_back({mesh, "a mesh of the scene (" + place + ")"});
+      // Its material libraries and textures are read only when the object takes its materials
+      // from the file.
+      if (!d.objects[i].uses_mesh_materials()) continue;
+      for (const auto& named : files_named_by_mesh(mesh)) {
+        files.push_back({named, "a file the mesh of " + place + " names"});
+      }
     }
   }
   for (size_t i = 0; i < d.materials.size(); ++i) {
@@ -132,6 +142,36 @@ std::vector<RunFile> input_files(const SceneDescription& d) {
                      "a texture of the scene (/materials/" + std::to_string(i) + "/texture)"});
   }
   return files;
+}
+
+std::vector<RunFile> textures_read(const Scene& scene) {
+  std::vector<RunFile> files;
+  for (const auto& texture : scene.textures) {
+    files.push_back({texture.path, "a texture the scene reads"});
+  }
+  return files;
+}
+
+int run_within_limits(const std::string& scene_path, const std::function<int()>& run) {
+  const std::string lower = "; lower the image size, --depth, --threads or the scene's detail";
+  try {
+    return run();
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw InputError(scene_path, "", "a run that fits in " + memory_limit_text(),
+                     "one that does not (out of memory)" + lower);
+  } catch (const std::system_error& e) {
+    // std::thread refuses a thread with EAGAIN when its stack finds no room (ulimit -v).
+    if (e.code() != std::errc::resource_unavailable_try_again) throw;
+    throw InputError(scene_path, "", "a run whose threads fit in " + memory_limit_text(),
+                     std::string("a thread refused: ") + e.what() + lower);
+  } catch (const std::runtime_error& e) {
+    // TBB's thread pool says so in a runtime_error of its own ("pthread_create has failed: ").
+    if (std::string_view(e.what()).rfind("pthread_create has failed", 0) != 0) throw;
+    throw InputError(scene_path, "", "a run whose threads fit in " + memory_limit_text(),
+                     std::string("a thread refused: ") + e.what() + lower);
+  }
 }
 
 std::string memory_limit_text() {

@@ -2,12 +2,14 @@
 // The options `raystep render` and `raystep trace` share: the scene, the stage and its
 // switches, the image size, and the camera and object moves of SPEC 8.
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/output_target.hpp"
 #include "render/options.hpp"
 #include "scene/description.hpp"
+#include "scene/scene.hpp"
 #include "scene_moves.hpp"
 
 namespace raystep::cli {
@@ -44,10 +46,20 @@ CLI::Validator finite_range(double min, double max);
 
 // The files the run reads: the scene file and every mesh and texture it names, resolved as
 // build_scene resolves them. No output may be one of them (check_output_target).
+// Among them, when an object takes its materials from its mesh file, the material libraries
+// and textures that file names (scene/mesh_named_files.hpp).
 std::vector<RunFile> input_files(const SceneDescription& d);
+// Every texture the built scene read, whichever file named it (a binary mesh format's own
+// references are not scanned): for the check made again once the scene is built, before
+// anything is rendered or traced.
+std::vector<RunFile> textures_read(const Scene& scene);
 
 // How much memory the run may have, for out-of-memory messages: "the 1.4 GiB limit of
 // ulimit -v" when the process has one, else "the memory of this machine".
 std::string memory_limit_text();
+
+// Runs `run`; running out of memory, or of room for threads, anywhere in it is bad input that
+// names the scene and the limit (exit code 2), not a std::terminate or a bare "bad_alloc".
+int run_within_limits(const std::string& scene_path, const std::function<int()>& run);
 
 }  // namespace raystep::cli

@@ -101,6 +101,8 @@ int render_one(const RenderArgs& a, const SceneDescription& description, const s
   std::vector<std::string> warnings;
   const Scene scene = build_scene(description, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  // Again with every texture the build read, whichever file named it (check_outputs).
+  if (a.rendering.writes_output) check_output_target("-o", path, textures_read(scene));
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
 
@@ -199,7 +201,9 @@ std::function<int()> add_render_command(CLI::App& app, const std::string& progra
                   "Render a sequence of this many frames, the moves applied once more in each "
                   "(frame k has them k times), to -o numbered: OUT_0001.png, ...")
       ->check(CLI::Range(1, kMaxFrames));
-  return [args] { return run_render(*args); };
+  return [args] {
+    return run_within_limits(args->common.scene_path, [&] { return run_render(*args); });
+  };
 }
 
 }  // namespace raystep::cli

@@ -91,6 +91,8 @@ int run_trace(const TraceArgs& a) {
   std::vector<std::string> warnings;
   const Scene scene = build_scene(description, &warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
+  // Again with every texture the build read, whichever file named it.
+  if (a.tracing.writes_output) check_output_target("-o", a.output, textures_read(scene));
 
   const auto accel = make_accelerator(scene, options);
   const TextureSampler textures(scene, options.texture_filter);
@@ -166,7 +168,9 @@ std::function<int()> add_trace_command(CLI::App& app, const std::string& command
   cmd->add_option("--sphere-tree", args->sphere_tree,
                   "Spheres written: tested (by the recorded rays, and their ancestors), all, none")
       ->check(one_of(names_in(kSphereTreeContentNames)));
-  return [args] { return run_trace(*args); };
+  return [args] {
+    return run_within_limits(args->common.scene_path, [&] { return run_trace(*args); });
+  };
 }
 
 }  // namespace raystep::cli

@@ -106,6 +106,54 @@ TEST(output_safety, an_input_reached_through_a_hard_link_or_symlinked_folder_is_
   EXPECT_EQ(inputs_snapshot(f), before);
 }
 
+// An object that takes its materials from its mesh file reads more files than the scene
+// names: the OBJ's material library and the textures it names (scanned before any work,
+// scene/mesh_named_files.hpp), and the textures of any other format (checked once the scene is
+// built, before the render). -o and --save-scene onto one of them used to replace it.
+TEST(output_safety, refuses_to_write_over_a_file_a_mesh_file_names) {
+  const std::string dir = test::output_dir("output_safety_mesh_names");
+  fs::copy_file(test::source_path("scenes/textures/checker.png"), dir + "/tex.png");
+  std::ofstream(dir + "/m.mtl") << "newmtl red\nKd 1 0 0\nmap_Kd -s 1 1 1 tex.png\n";
+  std::ofstream(dir + "/tri.obj") << "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\n"
+                                     "vt 1 0\nvt 0 1\nusemtl red\nf 1/1 2/2 3/3\n";
+  // DirectX's text format: raystep does not scan it, so its texture is found after the build.
+  std::ofstream(dir + "/tri.x")
+      << "xof 0303txt 0032\nMesh tri {\n 3;\n -1.0;-1.0;0.0;,\n 1.0;-1.0;0.0;,\n 0.0;1.0;0.0;;\n"
+         " 1;\n 3;0,1,2;;\n MeshTextureCoords {\n  3;\n  0.0;0.0;,\n  1.0;0.0;,\n  0.0;1.0;;\n }\n"
+         " MeshMaterialList {\n  1;\n  1;\n  0;;\n  Material {\n   1.0;1.0;1.0;1.0;;\n   0.0;\n"
+         "   0.0;0.0;0.0;;\n   0.0;0.0;0.0;;\n   TextureFilename {\n    \"tex.png\";\n   }\n  }\n"
+         " }\n}\n";
+  for (const std::string mesh : {"tri.obj", "tri.x"}) {
+    std::ofstream(dir + "/" + mesh + ".json") << R"({ "format": "raystep-scene", "version": 1,
+      "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0], "width": 8, "height": 8 },
+      "materials": [], "objects": [ { "name": "t", "mesh": { "file": ")"
+                                              << mesh << R"(" } } ] })";
+  }
+  const std::string png_before = read_all(dir + "/tex.png"), mtl_before = read_all(dir + "/m.mtl");
+  const std::string obj = dir + "/tri.obj.json", x = dir + "/tri.x.json";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"render " + obj + " -q -o " + dir + "/tex.png", "names \"" + dir + "/tex.png\""},
+      {"trace " + obj + " --pixel 1,1 -o " + dir + "/m.mtl", "names \"" + dir + "/m.mtl\""},
+      {"render " + obj + " -q -o " + dir + "/a.png --save-scene " + dir + "/m.mtl", "m.mtl"},
+      {"render " + obj + " -q -o " + dir + "/a.png --save-scene " + dir + "/tex.png", "tex.png"},
+      {"render " + x + " -q -o " + dir + "/tex.png", "a texture the scene reads"},
+      {"trace " + x + " --pixel 1,1 -o " + dir + "/tex.png", "a texture the scene reads"},
+  };
+  for (const auto& [words, what] : cases) {
+    SCOPED_TRACE(words);
+    const auto r = test::run_command(raystep() + " " + words);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("one of the run's inputs"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+    EXPECT_EQ(read_all(dir + "/tex.png"), png_before);
+    EXPECT_EQ(read_all(dir + "/m.mtl"), mtl_before);
+    EXPECT_FALSE(fs::exists(dir + "/a.png"));
+  }
+  // The same scene renders where nothing of its own is in the way.
+  EXPECT_EQ(test::run_command(raystep() + " render " + obj + " -q -o " + dir + "/a.png").exit_code,
+            0);
+}
+
 TEST(output_safety, refuses_anything_but_a_regular_file) {
   const SceneFolder f = make_scene_folder("output_safety_special");
   const std::string victim = f.dir + "/victim.json";
@@ -339,6 +387,35 @@ TEST(output_safety, a_ray_tree_too_large_for_memory_is_a_clear_error) {
   EXPECT_NE(r.output.find("--depth"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "hall.json");
+}
+
+// Out of memory anywhere else in a run (here the 8 million triangles of a plane, within every
+// limit of the scene file, in 600 MB of address space) is bad input too: exit code 2, a message
+// naming the scene and the limit, no std::terminate and no output.
+TEST(output_safety, out_of_memory_names_the_scene_and_the_limit) {
+  if (test::kAddressSanitizer)
+    GTEST_SKIP() << "ulimit -v leaves no room for AddressSanitizer's shadow memory";
+  const std::string dir = test::output_dir("output_safety_memory_scene");
+  std::ofstream(dir + "/plane.json") << R"({
+    "format": "raystep-scene", "version": 1,
+    "camera": { "position": [0, 0, 5], "look_at": [0, 0, 0], "width": 8, "height": 8 },
+    "materials": [ { "name": "m" } ],
+    "objects": [ { "name": "p", "material": "m",
+                   "shape": { "type": "plane", "size": 10, "divisions": 2000 } } ] })";
+  for (const std::string command :
+       {"render " + dir + "/plane.json -q -o " + dir + "/p.png",
+        "trace " + dir + "/plane.json --pixel 1,1 -o " + dir + "/p.json"}) {
+    SCOPED_TRACE(command);
+    const auto r = test::run_command("ulimit -v 600000; " + raystep() + " " + command);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("error: " + dir +
+                            "/plane.json: expected a run that fits in the 0.57 "
+                            "GiB limit of ulimit -v"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "plane.json");
+  }
 }
 
 // The other programs' outputs are asked the same question: raystep-student compare-images'
