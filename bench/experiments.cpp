@@ -14,7 +14,6 @@
 #include <iostream>
 #include <map>
 #include <numbers>
-#include <random>
 
 #include "accel/bvh.hpp"
 #include "accel/factory.hpp"
@@ -22,6 +21,7 @@
 #include "bench_common.hpp"
 #include "bench_programs.hpp"
 #include "render/renderer.hpp"
+#include "scene/random_triangles_scene.hpp"
 #include "shading/texture.hpp"
 
 namespace raystep::bench {
@@ -99,42 +99,16 @@ double covered_fraction(const Scene& scene) {
 
 // Test 1: n triangles of fixed size (edge about 0.004) at uniformly random places in the cube
 // [-1, 1]^3, randomly oriented. At a million triangles the mean gap is 0.02, five times the
-// triangles' size; the camera sees the whole cube.
+// triangles' size; the camera sees the whole cube. Test 3: n large triangles, each corner within
+// 0.6 of a centre uniformly in [-1, 1]^3: from a few dozen on, triangles are bigger than the gaps
+// between them. Both are the engine's generator (scene/random_triangles_scene.hpp), which the
+// live mode's built-in scene and the accelerator tests use too.
 std::vector<std::array<Vec3, 3>> sparse_small(size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::normal_distribution<double> g;
-  std::vector<std::array<Vec3, 3>> out(n);
-  for (auto& t : out) {
-    const Vec3 c(u(rng), u(rng), u(rng));
-    // An equilateral triangle of circumradius r in a random plane.
-    Vec3 a(g(rng), g(rng), g(rng)), b(g(rng), g(rng), g(rng));
-    a = glm::normalize(a);
-    b = glm::normalize(b - glm::dot(a, b) * a);
-    const double r = 0.0025;
-    for (int k = 0; k < 3; ++k) {
-      const double phi = 2 * std::numbers::pi * k / 3;
-      t[k] = c + r * (std::cos(phi) * a + std::sin(phi) * b);
-    }
-  }
-  return out;
+  return random_triangles(int(n), seed, {.kind = RandomTriangleKind::sparse_small});
 }
 
-// Test 3: n large triangles, each corner within 0.6 of a centre uniformly in [-1, 1]^3: from a
-// few dozen on, triangles are bigger than the gaps between them.
 std::vector<std::array<Vec3, 3>> random_large(size_t n, unsigned seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<std::array<Vec3, 3>> out;
-  out.reserve(n);
-  while (out.size() < n) {
-    const Vec3 c(u(rng), u(rng), u(rng));
-    std::array<Vec3, 3> t;
-    for (auto& v : t) v = c + 0.6 * Vec3(u(rng), u(rng), u(rng));
-    if (glm::length(glm::cross(t[1] - t[0], t[2] - t[0])) < 1e-3) continue;
-    out.push_back(t);
-  }
-  return out;
+  return random_triangles(int(n), seed, {.kind = RandomTriangleKind::large});
 }
 
 // Test 2: a closed lumpy ball of exactly 40,000 triangles (200 segments x 100 bands of quads,
