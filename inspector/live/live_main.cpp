@@ -1,5 +1,6 @@
 #include "live/live_main.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -81,6 +82,16 @@ int run_live(const LiveArgs& a) {
       case LiveStep::press:
         window.press(s.value);
         break;
+      case LiveStep::burst: {
+        std::vector<std::string> keys;
+        for (size_t at = 0; at <= s.value.size();) {
+          const size_t comma = std::min(s.value.find(',', at), s.value.size());
+          keys.push_back(s.value.substr(at, comma - at));
+          at = comma + 1;
+        }
+        std::cout << window.burst(keys) << std::endl;
+        break;
+      }
       case LiveStep::click: {
         const auto [x, y] = point_of(s.value);
         window.click(x, y);  // prints its line and the tree's panel

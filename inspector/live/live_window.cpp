@@ -93,6 +93,7 @@ LiveWindow::Impl::Impl(LiveSession& s, const LiveWindowOptions& o) : session(s),
   renderer->SetBackground(0.08, 0.08, 0.1);
   renderer->GetActiveCamera()->ParallelProjectionOn();
   image_actor->InterpolateOff();  // the coarse passes' blocks stay blocks
+  image_actor->VisibilityOff();   // until the first pass: VTK complains of an actor without input
   renderer->AddActor(image_actor);
   for (vtkTextActor* t : {status.Get(), panel.Get(), menu_text.Get(), note_text.Get()}) {
     style_text(t, 14);
@@ -144,6 +145,7 @@ void LiveWindow::Impl::upload(const ShownPass& pass) {
     image_data->SetOrigin(0.5, 0.5, 0);
     image_data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
     image_actor->SetInputData(image_data);
+    image_actor->VisibilityOn();
   }
   for (int y = 0; y < h; ++y) {
     auto* row = static_cast<unsigned char*>(image_data->GetScalarPointer(0, h - 1 - y, 0));
@@ -341,6 +343,14 @@ LiveWindow::~LiveWindow() { impl_->worker.stop(); }
 void LiveWindow::press(const std::string& key) {
   impl_->key(key);
   impl_->wait_final();
+}
+
+std::string LiveWindow::burst(const std::vector<std::string>& keys) {
+  const int before = impl_->worker.cancelled();
+  for (const auto& k : keys) impl_->key(k);
+  impl_->wait_final();
+  return "burst of " + std::to_string(keys.size()) +
+         " keys: " + std::to_string(impl_->worker.cancelled() - before) + " renders cancelled";
 }
 
 std::string LiveWindow::click(double x, double y) {

@@ -6,6 +6,7 @@
 // it, each waiting until the render is final. VTK stays inside live_window*.cpp and live_keys.cpp.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "live/live_session.hpp"
 
@@ -25,6 +26,9 @@ class LiveWindow {
   // from the top-left corner (returns what it did: "traced pixel 120,80: 9 rays ..."), and the
   // hooks' saves; each waits until the render is final before it returns.
   void press(const std::string& key);
+  // Keys pressed one after another without waiting, as fast fingers do: each cancels the render
+  // the one before started. Returns "burst of N keys: M renders cancelled" once the last is final.
+  std::string burst(const std::vector<std::string>& keys);
   std::string click(double x, double y);
   void screenshot(const std::string& path);
   void save_scene(const std::string& path);

@@ -25,12 +25,14 @@ void RenderWorker::start(const LiveScene& live) {
   running_ = true;
   thread_ = std::thread([this, &live, render] {
     try {
-      render_progressive(live.scene(), live.accelerator(), live.options(), live.textures(), cancel_,
-                         [&](const ProgressivePass& p) {
-                           ShownPass shown{p.block, p.image, p.seconds, p.last, render};
-                           std::lock_guard<std::mutex> lock(mutex_);
-                           newest_ = std::move(shown);
-                         });
+      const bool finished =
+          render_progressive(live.scene(), live.accelerator(), live.options(), live.textures(),
+                             cancel_, [&](const ProgressivePass& p) {
+                               ShownPass shown{p.block, p.image, p.seconds, p.last, render};
+                               std::lock_guard<std::mutex> lock(mutex_);
+                               newest_ = std::move(shown);
+                             });
+      if (!finished) ++cancelled_;
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mutex_);
       error_ = e.what();

@@ -42,6 +42,8 @@ class RenderWorker {
   // Waits until the running render has ended (its last pass given, or an error).
   void wait();
   bool running() const { return running_; }
+  // How many renders a later start() or stop() cancelled before their last pass.
+  int cancelled() const { return cancelled_; }
   // The message of the exception that ended the last render, if one did ("" otherwise).
   std::string error();
 
@@ -53,6 +55,7 @@ class RenderWorker {
   std::optional<ShownPass> newest_;
   std::string error_;
   uint64_t renders_ = 0;
+  std::atomic<int> cancelled_{0};
 };
 
 }  // namespace raystep::inspect

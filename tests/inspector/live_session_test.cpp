@@ -88,6 +88,30 @@ TEST(Live, KeysGiveTheImageOfRenderWithTheSameMovesAsFlags) {
   EXPECT_LE(largest_code_difference(dir + "/live.png", dir + "/saved.png"), 1);
 }
 
+// Keys pressed faster than the render: each cancels the render before it (the worker's cancel
+// flag), and the image at the end is the image of the same keys pressed one by one.
+TEST(Live, AKeyCancelsTheRenderRunningAndTheLastImageIsTheSame) {
+  REQUIRE_DISPLAY();
+  const std::string dir = folder();
+  const std::string scene = "lessons/06-shadows/scene.json";
+  const auto fast =
+      live(scene, "--burst Right,Right,Up,w,y,6 --save-image " + shell_quote(dir + "/fast.png"));
+  ASSERT_EQ(fast.exit_code, 0) << fast.output;
+  std::smatch m;
+  const std::regex cancelled("burst of 6 keys: ([0-9]+) renders cancelled");
+  ASSERT_TRUE(std::regex_search(fast.output, m, cancelled)) << fast.output;
+  // Six keys, six renders started back to back: the first five can only end cancelled, unless
+  // one finished between two key presses (microseconds apart), which a 320x240 shadows render
+  // cannot.
+  EXPECT_GE(std::stoi(m[1]), 1) << fast.output;
+  const auto slow = live(scene,
+                         "--press Right --press Right --press Up --press w --press y "
+                         "--press 6 --save-image " +
+                             shell_quote(dir + "/slow.png"));
+  ASSERT_EQ(slow.exit_code, 0) << slow.output;
+  EXPECT_EQ(test::read_all(dir + "/fast.png"), test::read_all(dir + "/slow.png"));
+}
+
 TEST(Live, OptionKeysGiveTheImageOfRenderWithTheSameOptions) {
   REQUIRE_DISPLAY();
   const std::string dir = folder();
