@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/text_position.hpp"
 
 namespace raystep {
@@ -184,7 +185,10 @@ void check_json_text(const std::string& text, const std::string& file, int max_d
   std::vector<Container> open;
   auto place = [&](size_t at) { return line_and_column(text, at) + " (" + pointer_of(open) + ")"; };
   size_t i = 0;
-  while (i < text.size()) {
+  // One Ctrl-C must stop the check of a file of hundreds of megabytes.
+  for (uint32_t steps = 0; i < text.size(); ++steps) {
+    if ((steps & 0xfffff) == 0xfffff && interrupt_requested())
+      throw InputError(file, "", "the file to be read", "interrupted");
     const char c = text[i];
     switch (c) {
       case '\0':

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "scene/imported_materials.hpp"
 #include "scene/limits.hpp"
 #include "scene/mesh_import.hpp"
@@ -40,6 +41,8 @@ Mesh inline_mesh(const InlineMesh& in, const std::map<std::string, uint32_t>& lo
   m.has_normals = !in.normals.empty();
   std::set<std::array<uint32_t, 3>> seen;
   for (size_t t = 0; t < in.triangles.size(); ++t) {
+    if ((t & 0xffff) == 0xffff && interrupt_requested())
+      throw InputError(file, place + "/mesh", "the scene to be built", "interrupted");
     const auto& tri = in.triangles[t];
     const std::string at = place + "/mesh/triangles/" + std::to_string(t);
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "scene/limits.hpp"
 
 namespace raystep {
@@ -97,6 +98,13 @@ std::vector<JsonReader> JsonReader::elements(size_t max_count) const {
   if (j_.size() > max_count) {
     fail("an array of at most " + std::to_string(max_count) + " elements",
          "an array of " + std::to_string(j_.size()));
+  }
+  // An inline mesh is millions of small arrays: one Ctrl-C must stop reading them.
+  static thread_local size_t made = 0;
+  if ((made += j_.size() + 1) > (1u << 16)) {
+    made = 0;
+    if (interrupt_requested())
+      throw InputError(file_, pointer_, "the scene to be read", "interrupted");
   }
   std::vector<JsonReader> out;
   out.reserve(j_.size());

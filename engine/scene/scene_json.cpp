@@ -11,6 +11,7 @@
 #include "core/did_you_mean.hpp"
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/interrupt.hpp"
 #include "core/json_text_check.hpp"
 #include "core/temp_file.hpp"
 #include "core/text_position.hpp"
@@ -357,6 +358,44 @@ ObjectDescription read_object(const JsonReader& r, const std::set<std::string>& 
   return o;
 }
 
+// nlohmann's own document builder, with a look at the interrupt flag every 65536 values: a
+// scene of hundreds of megabytes takes seconds to parse, and one Ctrl-C must stop it then, not
+// when the whole file is read.
+class InterruptibleDomParser {
+ public:
+  using Dom = nlohmann::detail::json_sax_dom_parser<json>;
+  InterruptibleDomParser(json& doc, const std::string& file) : dom_(doc), file_(file) {}
+
+  bool null() { return tick(), dom_.null(); }
+  bool boolean(bool b) { return tick(), dom_.boolean(b); }
+  bool number_integer(json::number_integer_t x) { return tick(), dom_.number_integer(x); }
+  bool number_unsigned(json::number_unsigned_t x) { return tick(), dom_.number_unsigned(x); }
+  bool number_float(json::number_float_t x, const std::string& s) {
+    return tick(), dom_.number_float(x, s);
+  }
+  bool string(std::string& s) { return tick(), dom_.string(s); }
+  bool binary(json::binary_t& b) { return dom_.binary(b); }
+  bool start_object(std::size_t n) { return tick(), dom_.start_object(n); }
+  bool key(std::string& k) { return dom_.key(k); }
+  bool end_object() { return dom_.end_object(); }
+  bool start_array(std::size_t n) { return tick(), dom_.start_array(n); }
+  bool end_array() { return dom_.end_array(); }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& last, const Exception& e) {
+    return dom_.parse_error(position, last, e);  // throws e, as json::parse does
+  }
+
+ private:
+  void tick() {
+    if ((++values_ & 0xffff) == 0 && interrupt_requested()) {
+      throw InputError(file_, "", "the scene file to be read", "interrupted");
+    }
+  }
+  Dom dom_;
+  const std::string& file_;
+  uint64_t values_ = 0;
+};
+
 }  // namespace
 
 SceneDescription parse_scene_description(const std::string& text, const std::string& file,
@@ -366,7 +405,8 @@ SceneDescription parse_scene_description(const std::string& text, const std::str
   check_json_text(text, file, kMaxSceneJsonDepth);
   json doc;
   try {
-    doc = json::parse(text);
+    InterruptibleDomParser parser(doc, file);
+    json::sax_parse(text, &parser);
   } catch (const json::out_of_range& e) {
     // A number too large for a double: check_json_text has found it already, at its place;
     // this is the fallback, should the parser ever disagree with it about a number.

@@ -179,5 +179,53 @@ TEST(bad_inputs, interrupted_mesh_import_stops_at_once) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
 }
 
+// Ctrl-C while a large scene file is read (its text checked, parsed, its inline mesh read and
+// built): exit code 130 within a second or so, not when the whole file has been read.
+TEST(bad_inputs, interrupted_scene_load_stops_at_once) {
+  const std::string dir = test::output_dir("interrupted_load");
+  {
+    // A grid of 4 million inline triangles, about 110 MB: seconds of loading.
+    std::ofstream scene(dir + "/scene.json");
+    constexpr int n = 1400;
+    scene << R"({"format": "raystep-scene", "version": 1,
+      "camera": { "position": [700, 700, 1400], "look_at": [700, 700, 0], "width": 16, "height": 12 },
+      "materials": [ { "name": "m" } ],
+      "objects": [ { "material": "m", "mesh": { "vertices": [)";
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) scene << (i || j ? ",[" : "[") << i << "," << j << ",0]";
+    scene << "], \"triangles\": [";
+    for (int j = 0; j < n; ++j) {
+      for (int i = 0; i < n; ++i) {
+        const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+        scene << (i || j ? ",[" : "[") << a << "," << b << "," << d << "],[" << a << "," << d << ","
+              << c << "]";
+      }
+    }
+    scene << "] } } ] }";
+  }
+  for (const int delay_ms : {300, 1500, 3000}) {  // in the text check, the parse, the mesh
+    SCOPED_TRACE("Ctrl-C after " + std::to_string(delay_ms) + " ms");
+    std::vector<std::string> args = {
+        test::bin_path("raystep"), "render", dir + "/scene.json", "--accel", "brute", "-q", "-o",
+        dir + "/out.png"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+    const auto pressed = std::chrono::steady_clock::now();
+    ::kill(pid, SIGINT);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    EXPECT_LT(seconds, 2.5) << "Ctrl-C waited for the scene to load";
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
+  }
+}
+
 }  // namespace
 }  // namespace raystep
