@@ -9,7 +9,7 @@ target_link_libraries(raystep_bench_common PUBLIC raystep::engine nlohmann_json:
 target_compile_definitions(raystep_bench_common PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(raystep-bench main.cpp throughput.cpp render_bench.cpp experiments.cpp tree_stats.cpp
-               plug_in_overhead.cpp compare.cpp subdivided_bunny.cpp)
+               plug_in_overhead.cpp compare.cpp subdivided_bunny.cpp live_latency.cpp)
 target_link_libraries(raystep-bench PRIVATE raystep_bench_common TBB::tbb)
 # The small program raystep-bench starts other programs through, to measure them alone.
 add_executable(raystep-bench-spawn spawn_measured.cpp)

@@ -17,6 +17,7 @@ int run_render(const Options& options);
 int run_compare(const Options& options);
 int run_experiments(const Options& options);
 int run_plug_in_overhead(const Options& options);
+int run_live(const Options& options);
 int run_tree(const std::string& scene_path);
 int run_probe(const std::string& accel, const std::string& kind, double seconds);
 

@@ -4,6 +4,7 @@
 //   raystep-bench compare     [--out DIR] [--quick]   raystep, POV-Ray and Tachyon side by side
 //   raystep-bench experiments [--out DIR] [--quick] [--only 1|2|3]
 //   raystep-bench plug-ins    [--out DIR] [--quick]   what the student build's plug-in points cost
+//   raystep-bench live        [--out DIR] [--quick]   how soon the live mode shows a change
 //   raystep raystep-bench tree SCENE.json   the sphere tree of a scene, level by level (lesson 7)
 //   raystep-bench probe ACCELS primary|incoherent|away SECONDS   (for profilers)
 //   raystep-bench probe build TRIANGLES THREADS                  (BVH build timings)
@@ -19,7 +20,7 @@
 int main(int argc, char** argv) {
   using namespace raystep::bench;
   if (argc < 2) {
-    std::cerr << "usage: raystep-bench throughput|render|experiments [--out DIR] [--quick] "
+    std::cerr << "usage: raystep-bench throughput|render|experiments|live [--out DIR] [--quick] "
                  "[--raystep PATH]"
                  " [--exporter PATH] [--only N]\n       raystep-bench tree SCENE.json\n";
     return 2;
@@ -70,11 +71,12 @@ int main(int argc, char** argv) {
     if (command == "compare") return run_compare(o);
     if (command == "experiments") return run_experiments(o);
     if (command == "plug-ins") return run_plug_in_overhead(o);
+    if (command == "live") return run_live(o);
   } catch (const std::exception& e) {
     std::cerr << "raystep-bench " << command << ": " << e.what() << "\n";
     return 1;
   }
   std::cerr << "unknown benchmark '" << command
-            << "' (throughput, render, compare, experiments, plug-ins)\n";
+            << "' (throughput, render, compare, experiments, plug-ins, live)\n";
   return 2;
 }

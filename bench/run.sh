@@ -12,6 +12,9 @@
 #   bench/run.sh import          binary PLY and OBJ meshes of 70 k to 3 M triangles: import
 #                                rate, whole 800x600 render, peak memory (bench/import.sh;
 #                                about 3 minutes; not part of "all")
+#   bench/run.sh live            how soon the live mode shows a change: the showcase at 800x600,
+#                                from a key to the first coarse image and to the final one
+#                                (about 30 s; not part of "all")
 #   bench/run.sh --refresh-docs compare
 #                                also copies its plot and pictures into docs/images/
 #   bench/run.sh --refresh-lessons [experiments|all]
@@ -34,8 +37,8 @@ for arg in "$@"; do
   case "$arg" in
     --refresh-lessons) refresh_lessons=1 ;;
     --refresh-docs) refresh_docs=1 ;;
-    all | throughput | render | experiments | tree-open | compare | import | startup) what=$arg ;;
-    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare|import|startup]" >&2; exit 2 ;;
+    all | throughput | render | experiments | tree-open | compare | import | startup | live) what=$arg ;;
+    *) echo "usage: bench/run.sh [--refresh-lessons|--refresh-docs] [throughput|render|experiments|tree-open|compare|import|startup|live]" >&2; exit 2 ;;
   esac
 done
 if [ "$refresh_lessons" = 1 ] && [ "$what" != all ] && [ "$what" != experiments ]; then
@@ -113,6 +116,7 @@ if [ "$what" = compare ]; then
     echo "  copied to docs/images/ (--refresh-docs); paste $results/compare.md into docs/experiments.md"
   fi
 fi
+if [ "$what" = live ]; then run live; fi
 if [ "$what" = startup ]; then
   RAYSTEP_BUILD="$build" bench/startup.sh
 fi

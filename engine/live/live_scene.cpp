@@ -161,6 +161,8 @@ void LiveScene::prepare() {
     s.accel.reset();  // it searched the scene about to be replaced
     *s.scene = std::move(fresh);
     ++s.builds.scenes;
+    for (const auto& o : s.description.objects)
+      s.builds.imported_meshes += std::holds_alternative<MeshFile>(o.geometry);
     s.warnings = std::move(warnings);
     s.accel = make_accelerator(*s.scene, s.options);
     s.accel_built_for = key;

@@ -62,7 +62,9 @@ class LiveScene {
     int scenes = 0;
     int accelerators = 0;
     int samplers = 0;
-    int imported_meshes = 0;  // mesh files read (the others came from the cache)
+    // Mesh files read: every scene build reads them again. Not cached: the bunny's import is
+    // about 20 ms of an object move, its BVH's build 120 ms or more (bench/README.md, "live").
+    int imported_meshes = 0;
   };
   const Builds& builds() const;
 
