@@ -12,6 +12,7 @@
 
 #include "support/paths.hpp"
 #include "support/run.hpp"
+#include "support/sanitizer.hpp"
 
 extern char** environ;
 
@@ -222,7 +223,9 @@ TEST(bad_inputs, interrupted_scene_load_stops_at_once) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - pressed).count();
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);
-    EXPECT_LT(seconds, 2.5) << "Ctrl-C waited for the scene to load";
+    // AddressSanitizer makes the unwinding some three times slower.
+    EXPECT_LT(seconds, test::kAddressSanitizer ? 6.0 : 2.5)
+        << "Ctrl-C waited for the scene to load";
     EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
   }
 }
