@@ -36,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   raystep::Scene scene;
   try {
     scene.textures.push_back(
-        {file.path(), raystep::read_image(file.path(), raystep::limits::kMaxTextureSide)});
+        {file.path(), raystep::read_image(file.path(), raystep::limits::kMaxTextureSide,
+                                          raystep::limits::kMaxTextureBytes)});
   } catch (const raystep::InputError&) {
     return 0;  // the expected answer to a broken file
   }
