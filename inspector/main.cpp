@@ -70,7 +70,7 @@ struct Args {
   // --live SCENE (docs/live.md) and its hooks; run_live takes them in the command line's order.
   std::string live;
   std::string stage;
-  std::vector<std::string> save_scene, save_image, burst;
+  std::vector<std::string> save_scene, save_image, burst, drag;
 };
 
 // The live mode's hooks in the order they were given (CLI11 records each occurrence).
@@ -79,7 +79,7 @@ LiveArgs live_args(const CLI::App& app, const Args& a) {
   l.scene = a.live;
   l.size = app.count("--size") > 0 ? a.size : "";
   l.stage = a.stage;
-  size_t press = 0, burst = 0, click = 0, save_scene = 0, save_image = 0;
+  size_t press = 0, burst = 0, click = 0, drag = 0, save_scene = 0, save_image = 0;
   for (const CLI::Option* o : app.parse_order()) {
     // check_name, not get_name: the hooks are in the hidden group, whose names read "".
     auto name_is = [&](const char* name) { return o->check_name(name); };
@@ -87,6 +87,8 @@ LiveArgs live_args(const CLI::App& app, const Args& a) {
       l.steps.push_back({LiveStep::press, a.press[press++]});
     else if (name_is("--burst") && burst < a.burst.size())
       l.steps.push_back({LiveStep::burst, a.burst[burst++]});
+    else if (name_is("--drag") && drag < a.drag.size())
+      l.steps.push_back({LiveStep::drag, a.drag[drag++]});
     else if (name_is("--click-at") && click < a.click_at.size())
       l.steps.push_back({LiveStep::click, a.click_at[click++]});
     else if (name_is("--save-scene") && save_scene < a.save_scene.size())
@@ -383,6 +385,9 @@ int main(int argc, char** argv) {
   app.add_option("--burst", a.burst,
                  "With --live: press these keys (comma-separated) without waiting, headless")
       ->group("");
+  app.add_option("--drag", a.drag,
+                 "With --live: a left drag X,Y,DY (down DY pixels; negative: up), headless")
+      ->group("");
   app.add_flag("--print-panel", a.print_panel,
                "Print the panel's text (and the help when shown), headless")
       ->group("");
@@ -408,7 +413,7 @@ int main(int argc, char** argv) {
     }
     if (a.tree.empty())
       throw InputError("command line", "TREE.json", "a ray-tree file (or --live SCENE)", "none");
-    for (const char* live_only : {"--stage", "--save-scene", "--save-image", "--burst"}) {
+    for (const char* live_only : {"--stage", "--save-scene", "--save-image", "--burst", "--drag"}) {
       if (app.count(live_only) > 0)
         throw InputError("command line", live_only, "--live SCENE beside it", "no --live");
     }

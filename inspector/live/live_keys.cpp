@@ -211,6 +211,7 @@ std::string LiveWindow::Impl::help_string() {
       "raystep-inspect --live: keys and mouse\n"
       "\n"
       "click a pixel: trace it and open its tree in 3-D\n"
+      "drag up / down: step the light's chosen field up / down (every 12 pixels)\n"
       "\n";
   size_t width = 0;
   for (const LiveKey& b : live_key_table()) width = std::max(width, b.label.size() + 2);

@@ -1,6 +1,7 @@
 #include "live/live_main.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +30,20 @@ std::pair<double, double> point_of(const std::string& text) {
   return {a, b};
 }
 
+// --drag X,Y,DY: where the drag starts and how far it goes down (negative: up), window pixels.
+std::array<double, 3> drag_of(const std::string& text) {
+  double v[3] = {0, 0, 0};
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%lf , %lf , %lf %c", &v[0], &v[1], &v[2], &extra) != 3 ||
+      !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) {
+    throw InputError(
+        "command line", "--drag",
+        "X,Y,DY (where a left drag starts, and how far down it goes, in window pixels)",
+        "\"" + text + "\"");
+  }
+  return {v[0], v[1], v[2]};
+}
+
 }  // namespace
 
 int run_live(const LiveArgs& a) {
@@ -48,7 +63,10 @@ int run_live(const LiveArgs& a) {
   RenderOptions options;
   if (!a.stage.empty()) options.stage = *parse_stage(a.stage);  // one_of has checked it
   for (const LiveStep& s : a.steps)
-    if (s.kind == LiveStep::click) point_of(s.value);
+    if (s.kind == LiveStep::click)
+      point_of(s.value);
+    else if (s.kind == LiveStep::drag)
+      drag_of(s.value);
   SceneDescription description = load_scene_description(a.scene);
   std::vector<RunFile> inputs;
   for (const RunFile& f : cli::input_files(description)) inputs.push_back(f);
@@ -95,6 +113,11 @@ int run_live(const LiveArgs& a) {
       case LiveStep::click: {
         const auto [x, y] = point_of(s.value);
         window.click(x, y);  // prints its line and the tree's panel
+        break;
+      }
+      case LiveStep::drag: {
+        const auto [x, y, dy] = drag_of(s.value);
+        window.drag(x, y, dy);
         break;
       }
       case LiveStep::screenshot:

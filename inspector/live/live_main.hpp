@@ -8,7 +8,7 @@
 namespace raystep::inspect {
 
 struct LiveStep {
-  enum Kind { press, burst, click, screenshot, save_scene, save_image, print_panel } kind;
+  enum Kind { press, burst, click, drag, screenshot, save_scene, save_image, print_panel } kind;
   std::string value;
 };
 

@@ -42,12 +42,27 @@ class LiveStyle : public vtkInteractorStyle {
 
   void OnLeftButtonDown() override {
     const int* p = GetInteractor()->GetEventPosition();
-    down_[0] = p[0];
-    down_[1] = p[1];
+    down_[0] = last_[0] = p[0];
+    down_[1] = last_[1] = p[1];
+    pressed_ = true;
+    dragged_ = false;
+  }
+  // A drag up or down steps the light's chosen field, one step for every kDragPixels: the
+  // intensity, the cone or the position follow the hand, and the image follows them.
+  void OnMouseMove() override {
+    if (!pressed_ || !owner) return;
+    const int* p = GetInteractor()->GetEventPosition();
+    if (std::abs(p[0] - down_[0]) + std::abs(p[1] - down_[1]) > 3) dragged_ = true;
+    if (!dragged_) return;
+    const int steps = (p[1] - last_[1]) / kDragPixels;
+    if (steps == 0) return;
+    last_[1] += steps * kDragPixels;
+    owner->drag(steps);
   }
   void OnLeftButtonUp() override {
+    pressed_ = false;
     const int* p = GetInteractor()->GetEventPosition();
-    if (!owner || std::abs(p[0] - down_[0]) + std::abs(p[1] - down_[1]) > 3) return;
+    if (!owner || dragged_ || std::abs(p[0] - down_[0]) + std::abs(p[1] - down_[1]) > 3) return;
     const int* size = GetInteractor()->GetRenderWindow()->GetSize();
     std::cout << owner->click(p[0], size[1] - 1 - p[1]) << std::endl;
   }
@@ -57,12 +72,12 @@ class LiveStyle : public vtkInteractorStyle {
   // VTK's own keys (w wireframe, r reset, e and q exit, ...) stay off: h lists the live keys.
   void OnChar() override {}
   // The picture is an image, not a scene to turn: the mouse only clicks.
-  void OnMouseMove() override {}
   void OnMouseWheelForward() override {}
   void OnMouseWheelBackward() override {}
 
  private:
-  int down_[2] = {0, 0};
+  int down_[2] = {0, 0}, last_[2] = {0, 0};
+  bool pressed_ = false, dragged_ = false;
 };
 vtkStandardNewMacro(LiveStyle);
 
@@ -306,6 +321,15 @@ std::string LiveWindow::Impl::click(double x_down, double y_down) {
   return line;
 }
 
+void LiveWindow::Impl::drag(int steps) {
+  change([&] {
+    for (int i = 0; i < std::abs(steps); ++i)
+      if (!session.step_light(steps > 0 ? 1 : -1)) note = "no light to change (Insert adds one)";
+  });
+  layout();
+  window->Render();
+}
+
 void LiveWindow::Impl::write_png(const std::string& path) {
   layout();
   update_texts();
@@ -357,6 +381,13 @@ std::string LiveWindow::click(double x, double y) {
   const std::string line = impl_->click(x, y);
   impl_->wait_final();
   return line;
+}
+
+void LiveWindow::drag(double, double, double dy) {
+  // Window y grows downwards; a drag up is a step up. Whole steps only, as the mouse gives them.
+  const int steps = static_cast<int>(-dy / kDragPixels);
+  if (steps != 0) impl_->drag(steps);
+  impl_->wait_final();
 }
 
 void LiveWindow::screenshot(const std::string& path) { impl_->write_png(path); }

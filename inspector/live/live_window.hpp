@@ -30,6 +30,9 @@ class LiveWindow {
   // the one before started. Returns "burst of N keys: M renders cancelled" once the last is final.
   std::string burst(const std::vector<std::string>& keys);
   std::string click(double x, double y);
+  // A left drag from (x, y) by dy window pixels (down positive), as the mouse does it: every 12
+  // pixels up steps the light's chosen field up once, down steps it down.
+  void drag(double x, double y, double dy);
   void screenshot(const std::string& path);
   void save_scene(const std::string& path);
   void save_image(const std::string& path);

@@ -26,6 +26,9 @@
 
 namespace raystep::inspect {
 
+// A left drag steps the light's chosen field once for every this many window pixels up or down.
+constexpr int kDragPixels = 12;
+
 struct LiveWindow::Impl {
   LiveSession& session;
   LiveWindowOptions opt;
@@ -71,6 +74,8 @@ struct LiveWindow::Impl {
   void update_texts();
   std::string pass_text() const;
   std::string click(double x_down, double y_down);
+  // A left drag of `steps` steps up (> 0) or down: the light's chosen field stepped as + and -.
+  void drag(int steps);
   void write_png(const std::string& path);
   void save_image_now(const std::string& option, const std::string& path);
 

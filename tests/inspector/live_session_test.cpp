@@ -133,32 +133,33 @@ TEST(Live, OptionKeysGiveTheImageOfRenderWithTheSameOptions) {
 }
 
 // The acceptance session of docs/live.md: a lesson's scene opened at stage primary, the camera
-// turned, the light's intensity stepped down, the stages stepped to shadows, a pixel clicked
-// (its tree shown by the inspector), the scene saved -- all by keys and one click.
+// turned, the light's intensity stepped down (a key, then a drag), the stages stepped to shadows, a
+// pixel clicked (its tree shown by the inspector), the scene saved -- all by keys and one click.
 TEST(Live, AStudentsSessionReplayed) {
   REQUIRE_DISPLAY();
   const std::string dir = folder();
   const std::string scene = "lessons/06-shadows/scene.json";
   std::string stages;
   for (int i = 0; i < 5; ++i) stages += " --press Next";  // primary -> shadows
-  const auto r = live(scene, "--stage primary --size 640x480 --press Left --press minus" + stages +
-                                 " --click-at 320,300 --print-panel --save-scene " +
-                                 shell_quote(dir + "/session.json") + " --save-image " +
-                                 shell_quote(dir + "/session.png"));
+  const auto r =
+      live(scene, "--stage primary --size 640x480 --press Left --press minus --drag 320,300,12" +
+                      stages + " --click-at 320,300 --print-panel --save-scene " +
+                      shell_quote(dir + "/session.json") + " --save-image " +
+                      shell_quote(dir + "/session.png"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The click: the pixel under the window's point (the 320x240 image fills 640x480 twice over).
   EXPECT_NE(r.output.find("traced pixel 160,150: "), std::string::npos) << r.output;
   // The inspector showed its tree: its panel, with the stage the pixel was traced at.
   EXPECT_NE(r.output.find("--- panel\npixel 160,150 of "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("   stage shadows, depth 5"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("> intensity: (0.5, 0.5, 0.45)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("> intensity: (0.4, 0.4, 0.35)"), std::string::npos) << r.output;
 
   // The saved scene holds the edit and the turn, and renders to the image the window showed.
   nlohmann::json saved;
   std::ifstream(dir + "/session.json") >> saved;
   const auto& intensity = saved["lights"][0]["intensity"];
-  EXPECT_NEAR(intensity[0].get<double>(), 0.5, 1e-12);
-  EXPECT_NEAR(intensity[2].get<double>(), 0.45, 1e-12);
+  EXPECT_NEAR(intensity[0].get<double>(), 0.4, 1e-12);
+  EXPECT_NEAR(intensity[2].get<double>(), 0.35, 1e-12);
   const auto again =
       render(dir + "/session.json", "--stage shadows -o " + shell_quote(dir + "/again.png"));
   ASSERT_EQ(again.exit_code, 0) << again.output;
