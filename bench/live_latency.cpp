@@ -61,10 +61,15 @@ int run_live(const Options& o) {
   RenderOptions options;
   options.threads = 2;
   const double load_at_start = load_average();
+  const int rounds = o.quick ? 2 : 7;
+  std::cout << "live: the showcase at 800x600, 2 threads; from a change to the first coarse pass "
+               "(block 8) and to the final image, "
+            << rounds << " rounds (load " << fmt(load_at_start, 2) << ")\n";
   const double open_start = now();
   LiveScene live(d, options);
   live.prepare();
   const double open = now() - open_start;
+  std::cout << "  opening (load, build, BVH): " << fmt(open, 3) << " s\n";
   const LiveSteps steps = LiveSteps::for_scene(live.scene());
   // Where an object move's time goes: the scene's build (the bunny's import among it) and the
   // accelerator's, each alone, the best of three.
@@ -104,11 +109,6 @@ int run_live(const Options& o) {
          live.changed(LiveScene::Change::options);
        }},
   };
-  const int rounds = o.quick ? 2 : 7;
-  std::cout << "live: the showcase at 800x600, 2 threads; from a change to the first coarse pass "
-               "(block 8) and to the final image, "
-            << rounds << " rounds (load " << fmt(load_at_start, 2) << ")\n";
-  std::cout << "  opening (load, build, BVH): " << fmt(open, 3) << " s\n";
   Csv csv(o.out + "/live.csv", {"change,round,prepare_s,first_coarse_s,final_s"});
   std::map<std::string, std::vector<Timing>> by_change;
   for (int r = 0; r < rounds; ++r) {
