@@ -46,6 +46,7 @@ struct Args {
   bool pixel_index_given = false;  // a region is shown whole, with this pixel chosen
   std::string trace_pixel;
   std::string screenshot;
+  std::vector<std::string> screenshots;  // as given: one, or with --live one per point in time
   std::string size = "1280x800";
   std::string view = name_in(kViewPresetNames, ViewPreset::fit);
   std::string export_vtp;
@@ -79,7 +80,7 @@ LiveArgs live_args(const CLI::App& app, const Args& a) {
   l.scene = a.live;
   l.size = app.count("--size") > 0 ? a.size : "";
   l.stage = a.stage;
-  size_t press = 0, burst = 0, click = 0, drag = 0, save_scene = 0, save_image = 0;
+  size_t press = 0, burst = 0, click = 0, drag = 0, save_scene = 0, save_image = 0, shot = 0;
   for (const CLI::Option* o : app.parse_order()) {
     // check_name, not get_name: the hooks are in the hidden group, whose names read "".
     auto name_is = [&](const char* name) { return o->check_name(name); };
@@ -95,8 +96,8 @@ LiveArgs live_args(const CLI::App& app, const Args& a) {
       l.steps.push_back({LiveStep::save_scene, a.save_scene[save_scene++]});
     else if (name_is("--save-image") && save_image < a.save_image.size())
       l.steps.push_back({LiveStep::save_image, a.save_image[save_image++]});
-    else if (name_is("--screenshot"))
-      l.steps.push_back({LiveStep::screenshot, a.screenshot});
+    else if (name_is("--screenshot") && shot < a.screenshots.size())
+      l.steps.push_back({LiveStep::screenshot, a.screenshots[shot++]});
     else if (name_is("--print-panel"))
       l.steps.push_back({LiveStep::print_panel, ""});
   }
@@ -332,7 +333,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--trace-pixel", a.trace_pixel,
                  "Trace pixel X,Y with the engine and show it (as a click on the image)");
-  app.add_option("--screenshot", a.screenshot, "Render to this PNG without a window and exit");
+  app.add_option("--screenshot", a.screenshots,
+                 "Render to this PNG without a window and exit (with --live: repeatable, each "
+                 "written when its turn comes)");
   app.add_option("--size", a.size, "Window or screenshot size WxH")->capture_default_str();
   app.add_option("--view", a.view, "Camera preset")
       ->check(cli::one_of(names_in(kViewPresetNames)))
@@ -413,6 +416,10 @@ int main(int argc, char** argv) {
     }
     if (a.tree.empty())
       throw InputError("command line", "TREE.json", "a ray-tree file (or --live SCENE)", "none");
+    if (a.screenshots.size() > 1)
+      throw InputError("command line", "--screenshot", "one screenshot (several only with --live)",
+                       std::to_string(a.screenshots.size()));
+    if (!a.screenshots.empty()) a.screenshot = a.screenshots.front();
     for (const char* live_only : {"--stage", "--save-scene", "--save-image", "--burst", "--drag"}) {
       if (app.count(live_only) > 0)
         throw InputError("command line", live_only, "--live SCENE beside it", "no --live");

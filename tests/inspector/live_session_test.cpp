@@ -82,9 +82,12 @@ TEST(Live, KeysGiveTheImageOfRenderWithTheSameMovesAsFlags) {
   ASSERT_EQ(flags.exit_code, 0) << flags.output;
   EXPECT_LE(largest_code_difference(dir + "/live.png", dir + "/flags.png"), 1);
 
-  // The saved scene renders to the same image.
-  const auto saved = render(dir + "/moved.json", "-o " + shell_quote(dir + "/saved.png"));
+  // The saved scene renders to the same image, and saved again by raystep it is the same file.
+  const auto saved =
+      render(dir + "/moved.json", "-o " + shell_quote(dir + "/saved.png") + " --save-scene " +
+                                      shell_quote(dir + "/again.json"));
   ASSERT_EQ(saved.exit_code, 0) << saved.output;
+  EXPECT_EQ(test::read_all(dir + "/moved.json"), test::read_all(dir + "/again.json"));
   EXPECT_LE(largest_code_difference(dir + "/live.png", dir + "/saved.png"), 1);
 }
 
@@ -184,6 +187,32 @@ TEST(Live, LightsAreAddedEditedAndDeleted) {
   std::ifstream(dir + "/one.json") >> saved;
   ASSERT_EQ(saved["lights"].size(), 1u) << saved.dump();
   EXPECT_EQ(saved["lights"][0]["type"], "spot");
+}
+
+// The chosen light over the image: lesson 5's spot and its cone in the overlay's yellow
+// (inspector/live/live_overlay.cpp: 1.0, 0.9, 0.3), which the scene itself does not show; b hides
+// it.
+int overlay_pixels(const std::string& path) {
+  const Image im = read_image_codes(path);
+  int n = 0;
+  for (int j = 0; j < im.height(); ++j) {
+    for (int i = 0; i < im.width(); ++i) {
+      const Color c = im.at(i, j) * 255.0;
+      if (std::lround(c.r) == 255 && std::abs(c.g - 229.5) <= 1 && std::abs(c.b - 76.5) <= 1) ++n;
+    }
+  }
+  return n;
+}
+
+TEST(Live, TheChosenSpotsConeIsDrawnOverTheImageAndBHidesIt) {
+  REQUIRE_DISPLAY();
+  const std::string dir = folder();
+  const auto r = live("lessons/05-shading/scene.json",
+                      "--press l --screenshot " + shell_quote(dir + "/on.png") +
+                          " --press b --screenshot " + shell_quote(dir + "/off.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(overlay_pixels(dir + "/on.png"), 500);
+  EXPECT_EQ(overlay_pixels(dir + "/off.png"), 0);
 }
 
 TEST(Live, TheMenuOpensTheLessonsTheShowcaseAndTheRandomTriangles) {
