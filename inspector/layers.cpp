@@ -186,6 +186,55 @@ vtkSmartPointer<vtkPolyData> mesh_polydata(const Scene& scene) {
   return pd;
 }
 
+std::vector<vtkSmartPointer<vtkPolyData>> mesh_pieces(const Scene& scene, size_t max_triangles) {
+  std::vector<vtkSmartPointer<vtkPolyData>> out;
+  const size_t n = scene.triangles.size();
+  std::vector<vtkIdType> local(scene.vertices.size(), -1);  // scene vertex -> the piece's
+  for (size_t first = 0; first < n; first += max_triangles) {
+    const size_t end = std::min(n, first + max_triangles);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkFloatArray> normals;
+    normals->SetName("normal");
+    normals->SetNumberOfComponents(3);
+    vtkNew<vtkCellArray> polys;
+    polys->AllocateEstimate(static_cast<vtkIdType>(end - first), 3);
+    auto object = int_array("object"), material = int_array("material");
+    auto colors = color_array();
+    std::vector<uint32_t> used;  // the scene vertices this piece numbered, to forget after it
+    for (size_t i = first; i < end; ++i) {
+      const Triangle& t = scene.triangles[i];
+      vtkIdType ids[3];
+      for (int k = 0; k < 3; ++k) {
+        vtkIdType& id = local[t.v[k]];
+        if (id < 0) {
+          const Vertex& v = scene.vertices[t.v[k]];
+          id = add_point(points, v.position);
+          normals->InsertNextTuple3(v.normal.x, v.normal.y, v.normal.z);
+          used.push_back(t.v[k]);
+        }
+        ids[k] = id;
+      }
+      polys->InsertNextCell(3, ids);
+      object->InsertNextValue(static_cast<int>(t.object));
+      material->InsertNextValue(static_cast<int>(t.material));
+      push_color(colors, t.material < scene.materials.size() ? scene.materials[t.material].color
+                                                             : Color(0.8));
+    }
+    for (uint32_t v : used) local[v] = -1;
+    auto pd = vtkSmartPointer<vtkPolyData>::New();
+    pd->SetPoints(points);
+    pd->SetPolys(polys);
+    pd->GetPointData()->SetNormals(normals);
+    pd->GetCellData()->AddArray(object);
+    pd->GetCellData()->AddArray(material);
+    pd->GetCellData()->SetScalars(colors);
+    pd->Squeeze();
+    out.push_back(pd);
+  }
+  return out;
+}
+
 std::vector<SphereVisit> sphere_visits(const PixelTree& pixel, const Filter& filter,
                                        std::optional<NodeRef> only) {
   std::vector<SphereVisit> out;

@@ -25,6 +25,10 @@ vtkSmartPointer<vtkPolyData> open_ends_polydata(const Drawing& d, const PixelTre
 // The scene's triangles, shared vertices, vertex normals. Cell data: object, material, "colors"
 // (the material's colour).
 vtkSmartPointer<vtkPolyData> mesh_polydata(const Scene& scene);
+// The same triangles in pieces of at most `max_triangles`, in order, each with only the vertices
+// its triangles use: drawn one piece at a time, a software renderer holds one piece's triangles
+// binned at once, not the whole scene's (view_build.cpp, build_meshes).
+std::vector<vtkSmartPointer<vtkPolyData>> mesh_pieces(const Scene& scene, size_t max_triangles);
 
 // One test of a bounding sphere by a ray.
 struct SphereVisit {

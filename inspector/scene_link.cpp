@@ -175,9 +175,12 @@ Image PixelTracer::preview(int max_width) {
   // A thumbnail at most 480 pixels wide: four samples a pixel (--aa) would quadruple its cost
   // for a difference too small to see at that size.
   preview_options.antialias = false;
+  // The BVH is built for the preview and dropped after it: kept, it held 9 MB of the
+  // inspector's peak for a picture made once (docs/inspector.md, what opening costs).
+  std::unique_ptr<Accelerator> preview_accel;
   if (!fast) {
     preview_options.accel = AccelKind::bvh;
-    if (!preview_accel_) preview_accel_ = make_accelerator(scene_, preview_options);
+    preview_accel = make_accelerator(scene_, preview_options);
   }
   const Camera full = scene_.camera;
   const int w = std::max(1, std::min(full.width, max_width));
@@ -186,7 +189,7 @@ Image PixelTracer::preview(int max_width) {
   scene_.camera.height = h;
   Image image;
   try {
-    image = render_image(scene_, fast ? *accel_ : *preview_accel_, preview_options, *textures_);
+    image = render_image(scene_, fast ? *accel_ : *preview_accel, preview_options, *textures_);
   } catch (...) {
     scene_.camera = full;
     throw;

@@ -55,7 +55,6 @@ class PixelTracer {
   Scene& scene_;
   RenderOptions options_;
   std::unique_ptr<Accelerator> accel_;
-  std::unique_ptr<Accelerator> preview_accel_;  // the BVH, when accel_ is something slower
   std::unique_ptr<TextureSampler> textures_;
   std::vector<std::string> notes_;
 };

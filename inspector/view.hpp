@@ -69,6 +69,7 @@ struct ViewOptions {
 class InspectorWindow {
  public:
   // `image` is the picture shown beside the view (a preview render or --image); it may be empty.
+  // The window keeps a reference to it (and to the tree, scene and tracer): they must outlive it.
   InspectorWindow(TreeFile& tree, Scene& scene, PixelTracer& tracer, const Image& image,
                   int pixel_index, const ViewOptions& options);
   ~InspectorWindow();

@@ -2,21 +2,26 @@
 // the legend, the texts and the image panel. What they show is filled in by rebuild()
 // (view_layers.cpp).
 #include <vtkActor.h>
+#include <vtkActorCollection.h>
 #include <vtkAlgorithmOutput.h>
 #include <vtkArrowSource.h>
 #include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkConeSource.h>
 #include <vtkCoordinate.h>
 #include <vtkImageData.h>
 #include <vtkImageMapper3D.h>
+#include <vtkMapper.h>
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -26,6 +31,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -92,6 +98,34 @@ vtkSmartPointer<vtkPolyData> arrow_symbol() {
   return pd;
 }
 
+// A headless run draws one frame, and on a machine with no GPU (xvfb-run) Mesa's software
+// renderer, llvmpipe, draws it. It bins every primitive of the frame into screen tiles before it
+// draws any, and with its rasterizer threads it bins the next batch while the last is drawn, so
+// several batches are held at once; at the showcase's 64x64 region the bins reached 36 MB.
+// LP_NUM_THREADS=0 (set here only when the user has not set it, before the first frame loads
+// the driver) draws each batch as it is binned, and a glFinish before each mapper draws holds
+// one actor's bins at a time: 15-20 MB less at the peak, the same picture (docs/inspector.md,
+// what opening a big tree costs). A window that stays open keeps llvmpipe's threads.
+void one_frame_in_software_threads() { setenv("LP_NUM_THREADS", "0", 0); }
+void one_frame_in_software_finish(vtkRenderWindow* window) {
+  vtkNew<vtkCallbackCommand> finish;
+  finish->SetClientData(window);
+  finish->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    static_cast<vtkRenderWindow*>(data)->WaitForCompletion();
+  });
+  // A mapper's StartEvent comes as it is about to draw; renderers and actors made later (none
+  // after build()) would draw unfinished, which only costs memory.
+  vtkRendererCollection* renderers = window->GetRenderers();
+  renderers->InitTraversal();
+  while (vtkRenderer* r = renderers->GetNextItem()) {
+    vtkActorCollection* actors = r->GetActors();
+    actors->InitTraversal();
+    while (vtkActor* a = actors->GetNextActor()) {
+      if (a->GetMapper()) a->GetMapper()->AddObserver(vtkCommand::StartEvent, finish);
+    }
+  }
+}
+
 }  // namespace
 
 void set_color(vtkProperty* p, const Color& c) { p->SetColor(c.r, c.g, c.b); }
@@ -138,6 +172,7 @@ InspectorWindow::Impl::Impl(TreeFile& t, Scene& s, PixelTracer& p, const Image& 
 }
 
 void InspectorWindow::Impl::build() {
+  if (opt.offscreen) one_frame_in_software_threads();  // before anything loads the GL driver
   window->SetSize(opt.width, opt.height);
   window->SetMultiSamples(0);
   window->SetAlphaBitPlanes(1);
@@ -180,10 +215,31 @@ void InspectorWindow::Impl::build() {
   rebuild();
   layout();
   set_view(view);
+  if (opt.offscreen) one_frame_in_software_finish(window);
 }
 
 void InspectorWindow::Impl::build_meshes() {
-  meshes = actor_for(mesh_polydata(scene), true);
+  // In pieces: the meshes are drawn translucent, once per depth peel, and Mesa's software
+  // renderer holds every triangle of a draw binned until it is drawn -- the showcase's 80,000
+  // triangles took 24 MB at once; in pieces of 16,384, with a glFinish before each piece
+  // (one_frame_in_software_finish), a fifth of it. Peeling composes the pieces as it did the
+  // whole: the screenshots are the same, bit for bit.
+  auto pieces = mesh_pieces(scene, 16384);
+  if (pieces.empty()) pieces.push_back(vtkSmartPointer<vtkPolyData>::New());
+  meshes = actor_for(pieces[0], true);
+  for (size_t i = 1; i < pieces.size(); ++i) {
+    mesh_pieces_after_first.push_back(actor_for(pieces[i], true));
+    // One property: the opacity keys change every piece.
+    mesh_pieces_after_first.back()->SetProperty(meshes->GetProperty());
+  }
+  // The other pieces follow the first's visibility (key 1) as it changes.
+  vtkNew<vtkCallbackCommand> follow;
+  follow->SetClientData(this);
+  follow->SetCallback([](vtkObject*, unsigned long, void* data, void*) {
+    const Impl& m = *static_cast<Impl*>(data);
+    for (const auto& a : m.mesh_pieces_after_first) a->SetVisibility(m.meshes->GetVisibility());
+  });
+  meshes->AddObserver(vtkCommand::ModifiedEvent, follow);
   meshes->GetProperty()->SetOpacity(opt.opacity);
   meshes->GetProperty()->SetInterpolationToPhong();
   meshes->GetProperty()->SetSpecular(0.15);
@@ -192,6 +248,10 @@ void InspectorWindow::Impl::build_meshes() {
   meshes->GetProperty()->BackfaceCullingOff();
   meshes->PickableOff();
   main->AddActor(meshes);
+  for (const auto& a : mesh_pieces_after_first) {
+    a->PickableOff();
+    main->AddActor(a);
+  }
 }
 
 void InspectorWindow::Impl::build_rays() {

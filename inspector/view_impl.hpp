@@ -77,7 +77,7 @@ struct InspectorWindow::Impl {
   TreeFile& tree;
   Scene& scene;
   PixelTracer& tracer;
-  Image image;
+  const Image& image;  // the caller's (view.hpp): a copy was 2 MB more at the peak
   int pixel_index = 0;
   ViewOptions opt;
 
@@ -110,6 +110,9 @@ struct InspectorWindow::Impl {
 
   vtkSmartPointer<vtkActor> meshes, rays, selection, hits, selected_hit, normals, blockers,
       open_ends;
+  // The meshes are drawn in pieces (build_meshes): `meshes` is the first, whose property and
+  // visibility the others share.
+  std::vector<vtkSmartPointer<vtkActor>> mesh_pieces_after_first;
   vtkSmartPointer<vtkActor> spheres_hit, spheres_miss, spheres_untested;
   vtkSmartPointer<vtkActor> camera_lines, eye, screen_image;
   std::vector<vtkSmartPointer<vtkProp>> light_props;

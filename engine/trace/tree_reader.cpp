@@ -1000,13 +1000,15 @@ TreeFile parse_tree(const std::string& bytes, const std::string& file) {
   // numbers beyond a double, each at its line and column. CBOR has none of these pitfalls but
   // nesting and duplicates, which the parsing checks.
   if (encoding == TreeEncoding::json) check_json_text(bytes, file, kMaxTreeJsonDepth);
-  return read_document(file, encoding, encoding == TreeEncoding::json ? bytes : std::string(),
-                       [&](PixelByPixel& sax) {
-                         json::sax_parse(bytes, &sax,
-                                         encoding == TreeEncoding::cbor
-                                             ? json::input_format_t::cbor
-                                             : json::input_format_t::json);
-                       });
+  // The text the messages quote, by reference: `json ? bytes : std::string()` made a copy of
+  // the whole file (117 MB more at the peak of reading the showcase's 64x64 region).
+  static const std::string no_text;
+  const std::string& text = encoding == TreeEncoding::json ? bytes : no_text;
+  return read_document(file, encoding, text, [&](PixelByPixel& sax) {
+    json::sax_parse(
+        bytes, &sax,
+        encoding == TreeEncoding::cbor ? json::input_format_t::cbor : json::input_format_t::json);
+  });
 }
 
 TreeFile read_tree_file(const std::string& path) {
