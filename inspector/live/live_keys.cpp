@@ -231,7 +231,7 @@ void LiveWindow::Impl::key(const std::string& k) {
     note.clear();
     try {
       b.act(*this, k);
-    } catch (const InputError& e) {
+    } catch (const std::exception& e) {  // a save refused, a scene that does not load
       note = std::string("error: ") + e.what();
       std::cerr << note << std::endl;
     }

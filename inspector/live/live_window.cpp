@@ -64,7 +64,12 @@ class LiveStyle : public vtkInteractorStyle {
     const int* p = GetInteractor()->GetEventPosition();
     if (!owner || dragged_ || std::abs(p[0] - down_[0]) + std::abs(p[1] - down_[1]) > 3) return;
     const int* size = GetInteractor()->GetRenderWindow()->GetSize();
-    std::cout << owner->click(p[0], size[1] - 1 - p[1]) << std::endl;
+    try {  // nothing may escape into VTK's event loop
+      std::cout << owner->click(p[0], size[1] - 1 - p[1]) << std::endl;
+    } catch (const std::exception& e) {
+      owner->note = std::string("error: ") + e.what();
+      std::cerr << owner->note << std::endl;
+    }
   }
   void OnKeyPress() override {
     if (owner && GetInteractor()->GetKeySym()) owner->key(GetInteractor()->GetKeySym());
@@ -142,7 +147,7 @@ void LiveWindow::Impl::change(const std::function<void()>& edit) {
   try {
     edit();
     session.live().prepare();
-  } catch (const InputError& e) {
+  } catch (const std::exception& e) {  // InputError, or an accelerator this build lacks
     note = std::string("error: ") + e.what();
     std::cerr << note << std::endl;
   }
@@ -189,7 +194,7 @@ bool LiveWindow::Impl::poll() {
     for (const auto& path : saves) {
       try {
         save_image_now("F3", path);
-      } catch (const InputError& e) {
+      } catch (const std::exception& e) {
         note = std::string("error: ") + e.what();
         std::cerr << note << std::endl;
       }
