@@ -346,6 +346,9 @@ class BodyReader {
   BodyReader(const InputFile& file, const Header& h, int64_t max_triangles, bool with_colors)
       : file_(file), h_(h), max_triangles_(max_triangles), with_colors_(with_colors) {}
 
+  // What the header alone can tell: its counts against the limits and the file's size.
+  void check_header() const { check_counts(find("vertex"), find("face")); }
+
   template <class Source>
   Mesh read(Source& source) {
     Mesh mesh;
@@ -628,6 +631,13 @@ class BodyReader {
 }  // namespace
 
 Mesh read_ply(const InputFile& file, int64_t max_triangles, bool with_colors) {
+  // The header first, from the file's first MiB (all of a header there can be): a file that is
+  // no PLY, or whose counts lie, is refused before its gigabytes are mapped and read in (a
+  // sparse 2 GB file starting "ply" took seconds and its size in memory to be refused).
+  {
+    const std::string head = file.head(size_t{1} << 20);
+    BodyReader(file, HeaderReader(file, head).read(), max_triangles, with_colors).check_header();
+  }
   const MappedFile mapped(file);
   const std::string_view bytes = mapped.bytes();
   const Header h = HeaderReader(file, bytes).read();

@@ -2,9 +2,11 @@
 // numbers for being finite and in range, and the importer itself runs with a memory limit
 // and stops on Ctrl-C. Every file here is tiny and written at test time.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <thread>
 #include <vector>
@@ -115,6 +117,31 @@ TEST(mesh_limits, off_counts_are_checked_with_or_without_the_keyword) {
   // An honest file without the keyword still imports.
   EXPECT_NO_THROW(import_mesh_in_process(
       write_file("plain.off", "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), 1000));
+}
+
+// A 2 GB sparse file that starts like a PLY: its header is read from the first MiB and refused
+// before the file is mapped (the mapping brings in every page: seconds, and 2 GB of memory).
+TEST(mesh_limits, a_sparse_ply_is_refused_by_its_header_before_it_is_read) {
+  const std::string path = write_file("sparse.ply", "ply\nformat binary_little_endian 1.0\n");
+  std::filesystem::resize_file(path, int64_t{2} << 30);
+  rusage before{};
+  ::getrusage(RUSAGE_SELF, &before);
+  const InputError e = import_error(path);
+  rusage after{};
+  ::getrusage(RUSAGE_SELF, &after);
+  EXPECT_EQ(e.place(), "the header") << e.what();
+  EXPECT_NE(e.found().find("none in the first 1048576 bytes"), std::string::npos) << e.what();
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 256 << 10) << "KiB more at peak: it was read";
+  // The same for a header whose counts a file of its size cannot hold.
+  const std::string lie = write_file(
+      "sparse-lie.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 900000000\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\nproperty list uchar int "
+      "vertex_indices\nend_header\n");
+  std::filesystem::resize_file(lie, int64_t{2} << 30);
+  EXPECT_EQ(import_error(lie, 20'000'000).place(), "the header");
+  ::getrusage(RUSAGE_SELF, &before);
+  EXPECT_LT(before.ru_maxrss - after.ru_maxrss, 256 << 10) << "KiB more at peak: it was read";
 }
 
 TEST(mesh_limits, binary_stl_count_is_read_from_its_header) {
