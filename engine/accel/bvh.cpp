@@ -613,6 +613,64 @@ void Bvh::build(const Scene& scene, int threads) {
                  index_.capacity() * sizeof(uint32_t);
 }
 
+bool Bvh::refit(const Scene& scene, int threads) {
+  const size_t n = index_.size();
+  if (scene.triangles.size() != n) return false;
+  if (n == 0) return true;
+  // The corners, in leaf order, from where the triangles are now.
+  parallel_or_serial(threads, n, 16384, [&](size_t b, size_t e) {
+    for (size_t i = b; i < e; ++i) {
+      const uint32_t t = index_[i];
+      const Vec3 a = scene.vertex(t, 0), p = scene.vertex(t, 1), c = scene.vertex(t, 2);
+      tris_[i] = {{a.x, p.x, c.x}, {a.y, p.y, c.y}, {a.z, p.z, c.z}};
+    }
+  });
+  // The boxes, from the leaves up: the collapse appends a node's children after it, so every
+  // node comes before its children and a walk from the last node back meets children first.
+  // A leaf's box is the union of its triangles' boxes, each rounded outwards from the double
+  // corners, as the build's records were (Prim): so the boxes bound the triangles, and the
+  // answers stay exactly brute force's.
+  auto slot_box = [&](uint32_t child) {
+    Box box;
+    if (child & kLeafBit) {
+      const uint32_t first = (child & ~kLeafBit) >> kCountBits;
+      const uint32_t count = (child & kCountMask) + 1;
+      for (uint32_t i = first; i < first + count; ++i) {
+        const Tri& t = tris_[i];
+        for (int k = 0; k < 3; ++k) {  // corner k
+          box.grow(glm::vec3(round_down(t.x[k]), round_down(t.y[k]), round_down(t.z[k])));
+          box.grow(glm::vec3(round_up(t.x[k]), round_up(t.y[k]), round_up(t.z[k])));
+        }
+      }
+    } else {
+      const Node& c = nodes_[child];
+      for (int i = 0; i < c.used; ++i) {
+        box.grow(glm::vec3(c.lo_x[i], c.lo_y[i], c.lo_z[i]));
+        box.grow(glm::vec3(c.hi_x[i], c.hi_y[i], c.hi_z[i]));
+      }
+    }
+    return box;
+  };
+  Box root;
+  for (size_t k = nodes_.size(); k-- > 0;) {
+    Node& node = nodes_[k];
+    for (int i = 0; i < node.used; ++i) {
+      const Box b = slot_box(node.child[i]);
+      node.lo_x[i] = b.lo.x;
+      node.lo_y[i] = b.lo.y;
+      node.lo_z[i] = b.lo.z;
+      node.hi_x[i] = b.hi.x;
+      node.hi_y[i] = b.hi.y;
+      node.hi_z[i] = b.hi.z;
+      if (k == 0) root.grow(b);
+    }
+  }
+  scene_scale_ = std::max({std::abs(root.lo.x), std::abs(root.lo.y), std::abs(root.lo.z),
+                           std::abs(root.hi.x), std::abs(root.hi.y), std::abs(root.hi.z)});
+  ++stats_.refits;
+  return true;
+}
+
 namespace {
 
 // The float distance beyond which no box can hold a hit nearer than `t` (a double).

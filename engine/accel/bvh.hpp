@@ -113,6 +113,7 @@ struct BvhStats {
   size_t largest_leaf = 0;  // triangles in the fullest leaf
   double sah_cost = 0.0;  // the binary tree's SAH cost, in triangle tests per ray through the root
   int build_threads = 1;  // threads the build used
+  int refits = 0;         // refit() calls since the build
 };
 
 // The instructions a BVH tests its boxes with (accel/bvh_boxes.hpp). Both give the same
@@ -169,6 +170,14 @@ class Bvh final : public Accelerator {
                              TraversalObserver* observer) const override;
   void all_hits(const RayQuery& query, const std::function<bool(const Hit&)>& visit,
                 TraversalCounts& counts, TraversalObserver* observer) const override;
+
+  // The same tree over `scene` after its triangles moved: the scene must hold the triangles
+  // the tree was built on, in the same order, each perhaps somewhere else (the live mode's
+  // object moves, docs/live.md). The corners are read again and every box is recomputed from
+  // the leaves up, in a few milliseconds where a build takes a hundred; the answers stay
+  // exact (the boxes bound the triangles), only the tree may fit the new places worse than a
+  // new build would. False, changing nothing, when the scene has another number of triangles.
+  bool refit(const Scene& scene, int threads = 0);
 
   const BvhStats& stats() const { return stats_; }
   BvhIsa isa() const { return isa_; }

@@ -3,6 +3,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "accel/bvh.hpp"
 #include "render/renderer.hpp"
 #include "render/tracer.hpp"
 #include "scene/build.hpp"
@@ -29,6 +30,23 @@ AccelKey accel_key(const RenderOptions& o) {
   if (k.kind == AccelKind::spheres) k.nearest_first = o.sphere_tree_nearest_first;
   return k;
 }
+
+// An object move changes where triangles are, not which: the same triangles in the same order
+// (each with its corners and material), so a BVH over them can be refitted (Bvh::refit) instead
+// of built again. A move can still change the list: a scale that makes a triangle degenerate
+// drops it.
+bool same_triangles(const Scene& a, const Scene& b) {
+  if (a.triangles.size() != b.triangles.size()) return false;
+  for (size_t i = 0; i < a.triangles.size(); ++i) {
+    if (a.triangles[i].v != b.triangles[i].v || a.triangles[i].material != b.triangles[i].material)
+      return false;
+  }
+  return true;
+}
+
+// A refitted tree keeps the shape that suited the old places; after this many refits in a row
+// the next object move builds it anew, so that a long session's renders do not slow down.
+constexpr int kRefitsBeforeBuild = 8;
 
 // The camera, lights, background and ambient light of a description, through build_scene itself
 // (so its checks and messages hold), without the objects: what a camera move or a light edit
@@ -158,15 +176,25 @@ void LiveScene::prepare() {
     };
     const bool same_textures = s.sampler && paths(fresh) == paths(*s.scene);
     if (same_textures) fresh.textures = std::move(s.scene->textures);
-    s.accel.reset();  // it searched the scene about to be replaced
+    // The BVH of the same triangles is refitted: a few milliseconds where a build of the
+    // showcase takes 110-170 ms, most of an object move's wait (bench/README.md, "live").
+    auto* bvh = dynamic_cast<Bvh*>(s.accel.get());
+    const bool refit = bvh != nullptr && key == s.accel_built_for &&
+                       bvh->stats().refits < kRefitsBeforeBuild && same_triangles(fresh, *s.scene);
+    if (!refit) s.accel.reset();  // it searched the scene about to be replaced
     *s.scene = std::move(fresh);
     ++s.builds.scenes;
     for (const auto& o : s.description.objects)
       s.builds.imported_meshes += std::holds_alternative<MeshFile>(o.geometry);
     s.warnings = std::move(warnings);
-    s.accel = make_accelerator(*s.scene, s.options);
-    s.accel_built_for = key;
-    ++s.builds.accelerators;
+    if (refit) {
+      bvh->refit(*s.scene, s.options.threads);
+      ++s.builds.refits;
+    } else {
+      s.accel = make_accelerator(*s.scene, s.options);
+      s.accel_built_for = key;
+      ++s.builds.accelerators;
+    }
     if (!same_textures || s.sampler->filter() != s.options.texture_filter) {
       s.sampler = std::make_unique<TextureSampler>(*s.scene, s.options.texture_filter);
       ++s.builds.samplers;

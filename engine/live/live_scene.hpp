@@ -2,8 +2,8 @@
 // The state a live session edits (docs/live.md): the scene description and the render options,
 // and what the tracer needs built from them -- the scene, the accelerator, the texture sampler --
 // rebuilt only as far as a change needs: a camera turn or a light edit rebuilds no accelerator,
-// so the first coarse pass after it comes at once; an object move rebuilds the scene and the
-// accelerator (docs/architecture.md, "The live mode").
+// so the first coarse pass after it comes at once; an object move rebuilds the scene and refits
+// the BVH over its moved triangles (docs/architecture.md, "The live mode").
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,9 +33,10 @@ class LiveScene {
 
   // Brings the scene, accelerator and texture sampler up to date, rebuilding only what the
   // changes since the last call need (a camera move rebuilds no accelerator; a light edit
-  // neither; an object move rebuilds the scene and accelerator; an options change rebuilds the
-  // accelerator only when the accelerator kind (resolved) changes -- or the triangle test or
-  // sphere order it was built for --, the sampler when the texture filter changes). Throws
+  // neither; an object move rebuilds the scene and refits its BVH -- builds the accelerator
+  // when it is not a BVH, the triangles changed, or after 8 refits in a row; an options change
+  // rebuilds the accelerator only when the accelerator kind (resolved) changes -- or the triangle
+  // test or sphere order it was built for --, the sampler when the texture filter changes). Throws
   // InputError as build_scene does; the scene, accelerator and sampler are then those of the
   // last prepare that succeeded, and the changes stay pending.
   void prepare();
@@ -61,6 +62,7 @@ class LiveScene {
   struct Builds {
     int scenes = 0;
     int accelerators = 0;
+    int refits = 0;  // object moves that refitted the BVH (Bvh::refit) instead of building one
     int samplers = 0;
     // Mesh files read: every scene build reads them again. Not cached: the bunny's import is
     // about 20 ms of an object move, its BVH's build 120 ms or more (bench/README.md, "live").

@@ -94,7 +94,7 @@ TEST_F(live_scene, camera_presses_equal_the_summed_flags_and_rebuild_no_accelera
   EXPECT_EQ(pixels_not_identical(render_live(live), render_fresh(d, live.options())), 0);
 }
 
-TEST_F(live_scene, object_presses_are_one_transform_step_and_rebuild_the_accelerator) {
+TEST_F(live_scene, object_presses_are_one_transform_step_and_refit_the_bvh) {
   LiveScene live(small_showcase_description(), two_threads());
   live.prepare();
   LiveSteps steps = LiveSteps::for_scene(live.scene());
@@ -106,7 +106,9 @@ TEST_F(live_scene, object_presses_are_one_transform_step_and_rebuild_the_acceler
   live.move(up);
   live.prepare();
   EXPECT_EQ(live.builds().scenes, 2);
-  EXPECT_EQ(live.builds().accelerators, 2);
+  // The same triangles moved: the BVH is refitted, not built again.
+  EXPECT_EQ(live.builds().accelerators, 1);
+  EXPECT_EQ(live.builds().refits, 1);
   EXPECT_EQ(live.builds().samplers, 1);  // the same textures: the pyramids are kept
 
   const auto& bunny = live.description().objects[1];
