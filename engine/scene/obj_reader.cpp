@@ -1,5 +1,6 @@
 #include "scene/obj_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -77,6 +78,14 @@ class ObjReader {
       : file_(file), max_triangles_(max_triangles) {}
 
   Mesh read() {
+    // An OBJ is text: a NUL byte in its first MiB (a binary file, a sparse one of gigabytes)
+    // is refused at its line before the whole file is mapped and scanned.
+    const std::string head = file_.head(size_t{1} << 20);
+    if (const size_t nul = head.find('\0'); nul != std::string::npos) {
+      const auto line = std::count(head.begin(), head.begin() + nul, '\n') + 1;
+      throw InputError(file_.path(), "line " + std::to_string(line), "text (an OBJ file is text)",
+                       "a NUL byte");
+    }
     const MappedFile mapped(file_);
     const std::string_view text = mapped.bytes();
     count_lines(text);

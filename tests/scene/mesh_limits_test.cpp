@@ -144,6 +144,20 @@ TEST(mesh_limits, a_sparse_ply_is_refused_by_its_header_before_it_is_read) {
   EXPECT_LT(before.ru_maxrss - after.ru_maxrss, 256 << 10) << "KiB more at peak: it was read";
 }
 
+// The same for an OBJ, which is text: a NUL byte in its first MiB is refused at its line.
+TEST(mesh_limits, a_sparse_obj_is_refused_by_its_first_bytes_before_it_is_read) {
+  const std::string path = write_file("sparse.obj", std::string(kQuad) + "f 1 2 3\n");
+  std::filesystem::resize_file(path, int64_t{2} << 30);
+  rusage before{};
+  ::getrusage(RUSAGE_SELF, &before);
+  const InputError e = import_error(path);
+  rusage after{};
+  ::getrusage(RUSAGE_SELF, &after);
+  EXPECT_EQ(e.place(), "line 6") << e.what();
+  EXPECT_EQ(e.found(), "a NUL byte") << e.what();
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 256 << 10) << "KiB more at peak: it was read";
+}
+
 TEST(mesh_limits, binary_stl_count_is_read_from_its_header) {
   std::string stl(84, '\0');
   const uint32_t count = 3;
