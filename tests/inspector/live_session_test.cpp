@@ -141,7 +141,7 @@ TEST(Live, OptionKeysGiveTheImageOfRenderWithTheSameOptions) {
 TEST(Live, AStudentsSessionReplayed) {
   REQUIRE_DISPLAY();
   const std::string dir = folder();
-  const std::string scene = "lessons/06-shadows/scene.json";
+  const std::string scene = "lessons/01-primary-rays/scene.json";
   std::string stages;
   for (int i = 0; i < 5; ++i) stages += " --press Next";  // primary -> shadows
   const auto r =
@@ -155,14 +155,14 @@ TEST(Live, AStudentsSessionReplayed) {
   // The inspector showed its tree: its panel, with the stage the pixel was traced at.
   EXPECT_NE(r.output.find("--- panel\npixel 160,150 of "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("   stage shadows, depth 5"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("> intensity: (0.4, 0.4, 0.35)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("> intensity: (0.8, 0.8, 0.8)"), std::string::npos) << r.output;
 
   // The saved scene holds the edit and the turn, and renders to the image the window showed.
   nlohmann::json saved;
   std::ifstream(dir + "/session.json") >> saved;
   const auto& intensity = saved["lights"][0]["intensity"];
-  EXPECT_NEAR(intensity[0].get<double>(), 0.4, 1e-12);
-  EXPECT_NEAR(intensity[2].get<double>(), 0.35, 1e-12);
+  EXPECT_NEAR(intensity[0].get<double>(), 0.8, 1e-12);
+  EXPECT_NEAR(intensity[2].get<double>(), 0.8, 1e-12);
   const auto again =
       render(dir + "/session.json", "--stage shadows -o " + shell_quote(dir + "/again.png"));
   ASSERT_EQ(again.exit_code, 0) << again.output;
