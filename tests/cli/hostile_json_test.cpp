@@ -3,6 +3,7 @@
 // answer with exit code 2 and a short message at the right place, never a crash.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 
 #include "support/inspector.hpp"
@@ -120,6 +121,36 @@ TEST_F(hostile_trees, the_inspector_and_compare_trees_refuse_them_at_their_place
                                      " " + file);
     EXPECT_EQ(s.exit_code, 2) << s.output.substr(0, 500);
     EXPECT_NE(s.output.find(place), std::string::npos) << s.output.substr(0, 500);
+  }
+}
+
+// Whole numbers beyond every integer type the reader might convert them to: each is refused at
+// its pointer, not thrown out of the parser as a raw json.exception (the inspector's reader,
+// engine/trace/tree_reader.hpp).
+TEST_F(hostile_trees, numbers_beyond_their_range_are_refused_at_their_place) {
+  REQUIRE_INSPECTOR();
+  // Header members as the writer indents them, a pixel's rays on one line.
+  const std::vector<std::array<std::string, 4>> cases = {
+      {"u64-width.json", "\"width\": 320", "\"width\": 18446744073709551615", "/image/width"},
+      {"float-width.json", "\"width\": 320", "\"width\": 1e30", "/image/width"},
+      {"u64-generation.json", "\"generation\":0", "\"generation\":18446744073709551615",
+       "/pixels/0/samples/0/rays/0/generation"},
+      {"below-i64-id.json", "\"id\":0", "\"id\":-9223372036854775809",
+       "/pixels/0/samples/0/rays/0/id"},
+  };
+  for (const auto& [name, from, to, place] : cases) {
+    SCOPED_TRACE(name);
+    std::string t = text;
+    const auto at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+    const std::string file = write(dir + "/" + name, t);
+    const auto r =
+        test::run_command(test::inspect_program() + " " + file + " --export-vtp " + dir + "/vtp");
+    EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 500);
+    EXPECT_NE(r.output.find("at " + place + ": expected a whole number"), std::string::npos)
+        << r.output.substr(0, 500);
+    EXPECT_EQ(r.output.find("json.exception"), std::string::npos) << r.output.substr(0, 500);
   }
 }
 
