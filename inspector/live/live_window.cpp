@@ -297,15 +297,9 @@ std::string LiveWindow::Impl::click(double x_down, double y_down) {
   // In the camera's pixels (the shown pass may be of the size before a resolution key).
   const int x = std::min(c.width - 1, static_cast<int>(ix * c.width / W));
   const int y = std::min(c.height - 1, static_cast<int>(iy * c.height / H));
-  worker.stop();  // the trace reads the scene the render reads; no render runs meanwhile
-  TracedTree t;
-  try {
-    t = trees.trace(session.live(), x, y);
-  } catch (...) {
-    restart();
-    throw;
-  }
-  restart();
+  // Read alongside the render, if one runs: both only read the scene, which changes only while
+  // no render runs (render_worker.hpp).
+  const TracedTree t = trees.trace(session.live(), x, y);
   const std::string line = "traced pixel " + std::to_string(x) + "," + std::to_string(y) + ": " +
                            std::to_string(t.rays) + " rays; its tree in 3-D: raystep-inspect " +
                            t.tree;
