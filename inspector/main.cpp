@@ -308,7 +308,9 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md)"};
+  CLI::App app{
+      "raystep-inspect: a pixel's ray tree in 3-D (docs/inspector.md), or with --live a scene "
+      "whose image follows the keys (docs/live.md)"};
   app.set_version_flag(
       "--version",
       [] {
