@@ -132,6 +132,11 @@ int run_app(int argc, char** argv, const std::string& name, const std::string& d
               << ", found it does not; lower the image size, --depth or the scene's detail\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
+    // A long step without an input file of its own (the BVH build) stops on Ctrl-C this way.
+    if (raystep::interrupt_requested()) {
+      std::cerr << "interrupted: " << e.what() << "\n";
+      return interrupted_exit_code();
+    }
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }

@@ -18,6 +18,7 @@
 
 #include "accel/bvh_boxes.hpp"
 #include "accel/bvh_leaves.hpp"
+#include "core/interrupt.hpp"
 #include "geometry/triangle_frame.hpp"
 #include "scene/scene.hpp"
 
@@ -122,6 +123,10 @@ class Splitter {
   template <class Nodes>
   bool split(const Task& t, Nodes& nodes, Task& left, Task& right) {
     const uint32_t count = t.end - t.begin;
+    // Ctrl-C: a build of millions of triangles takes seconds, and the run must stop at once.
+    // A node split is a few microseconds or more, so the flag is read often enough and costs
+    // nothing measurable.
+    if (interrupt_requested()) throw std::runtime_error("the BVH build was interrupted");
     auto leaf = [&] {
       set_box(nodes[t.slot], t.box);
       nodes[t.slot].first = t.begin;
