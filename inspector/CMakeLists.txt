@@ -42,7 +42,8 @@ if(RAYSTEP_BUILD_TESTS)
   include(GoogleTest)
   file(GLOB inspect_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/*.cpp)
   add_executable(raystep_inspect_tests ${inspect_test_sources} ${PROJECT_SOURCE_DIR}/tests/support/run.cpp)
-  target_link_libraries(raystep_inspect_tests PRIVATE raystep_inspect_lib nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  # X11 for live_loop_test.cpp, which sends a person's keys and clicks to the live window.
+  target_link_libraries(raystep_inspect_tests PRIVATE raystep_inspect_lib nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main X11::X11)
   target_compile_definitions(raystep_inspect_tests PRIVATE
     RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RAYSTEP_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
