@@ -135,11 +135,30 @@ std::optional<Difference> first_difference(const Json& a, const Json& b, const s
   return std::nullopt;
 }
 
+// A tree is the student's own output and may hold anything: its members are read only when
+// they have the type asked for, and its text goes into a message only cut short (excerpt).
+// A missing member reads as null.
+const Json& member(const Json& j, const char* key) {
+  static const Json kNull;
+  return j.is_object() && j.contains(key) ? j[key] : kNull;
+}
+
 std::string ray_name(const Json& ray) {
-  std::string s = "ray " + std::to_string(ray.value("id", -1));
-  if (ray.contains("kind")) s += " (" + ray["kind"].get<std::string>() + ")";
+  const Json& id = member(ray, "id");
+  std::string s = "ray ";
+  if (id.is_number_unsigned())
+    s += std::to_string(id.get<uint64_t>());
+  else if (id.is_number_integer())
+    s += std::to_string(id.get<int64_t>());
+  else
+    s += "?";
+  const Json& kind = member(ray, "kind");
+  if (kind.is_string()) s += " (" + excerpt(kind.get<std::string>()) + ")";
   return s;
 }
+
+// The place of a difference, cut short: a member's name may be megabytes long.
+std::string place(const std::string& path) { return excerpt(path, 200); }
 
 }  // namespace
 
@@ -149,16 +168,18 @@ std::optional<TreeParting> first_parting(const std::string& yours_path,
   const Json& yp = yours["pixels"];
   const Json& ep = engine["pixels"];
   for (size_t p = 0; p < std::min(yp.size(), ep.size()); ++p) {
-    const Json& ys = yp[p].value("samples", Json::array());
-    const Json& es = ep[p].value("samples", Json::array());
+    const Json& ys = member(yp[p], "samples");
+    const Json& es = member(ep[p], "samples");
+    if (!ys.is_array() || !es.is_array()) continue;
     for (size_t s = 0; s < std::min(ys.size(), es.size()); ++s) {
-      const Json& yr = ys[s].value("rays", Json::array());
-      const Json& er = es[s].value("rays", Json::array());
+      const Json& yr = member(ys[s], "rays");
+      const Json& er = member(es[s], "rays");
+      if (!yr.is_array() || !er.is_array()) continue;
       const std::string sample = es.size() > 1 ? "sample " + std::to_string(s) + ", " : "";
       for (size_t r = 0; r < std::min(yr.size(), er.size()); ++r) {
         if (auto d = first_difference(yr[r], er[r], "")) {
-          return TreeParting{sample + ray_name(er[r]) + ", " + d->path, show(d->a), show(d->b),
-                             int(r)};
+          return TreeParting{sample + ray_name(er[r]) + ", " + place(d->path), show(d->a),
+                             show(d->b), int(r)};
         }
       }
       if (yr.size() != er.size()) {
@@ -171,8 +192,7 @@ std::optional<TreeParting> first_parting(const std::string& yours_path,
                            int(std::min(yr.size(), er.size()))};
       }
     }
-    if (auto d =
-            first_difference(yp[p].value("value", Json()), ep[p].value("value", Json()), "value")) {
+    if (auto d = first_difference(member(yp[p], "value"), member(ep[p], "value"), "value")) {
       return TreeParting{"the pixel's value", show(d->a), show(d->b), -1};
     }
   }

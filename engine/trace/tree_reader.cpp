@@ -13,6 +13,7 @@
 #include "core/json_text_check.hpp"
 #include "core/text_position.hpp"
 #include "scene/json_reader.hpp"  // describe_json, json_pointer_token: the engine's wording
+#include "scene/limits.hpp"
 #include "trace/tree_pixel_filler.hpp"
 
 namespace raystep {
@@ -130,6 +131,17 @@ class Value {
   std::string string() const {
     if (!j_->is_string()) fail("a string");
     return j_->get<std::string>();
+  }
+  // A path the reader opens and names in its messages: as a scene file's names are bounded
+  // (JsonReader::file_name), at most PATH_MAX bytes and without a NUL.
+  std::string file_name() const {
+    const std::string s = string();
+    if (s.size() > static_cast<size_t>(limits::kMaxPathBytes)) {
+      fail("a file name of at most " + std::to_string(limits::kMaxPathBytes) + " bytes",
+           "a string of " + std::to_string(s.size()) + " bytes");
+    }
+    if (s.find('\0') != std::string::npos) fail("a file name without a NUL byte (\\u0000)");
+    return s;
   }
   std::string one_of(const std::vector<std::string>& names) const {
     if (j_->is_string()) {
@@ -468,7 +480,7 @@ TreeFile read_header(const Value& root, const std::string& file, TreeEncoding en
   t.path = file;
   t.encoding = encoding;
   t.version = static_cast<int>(version.raw().get<int64_t>());
-  t.scene = root.at("scene").string();
+  t.scene = root.at("scene").file_name();  // bounded: it goes into messages, and is opened
   t.command = root.at("command").string();
   t.options = read_options(root.at("options"), &t.accel);
   t.camera = read_camera(root.at("camera"), root.at("image"));

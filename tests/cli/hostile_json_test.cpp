@@ -154,6 +154,48 @@ TEST_F(hostile_trees, numbers_beyond_their_range_are_refused_at_their_place) {
   }
 }
 
+// Strings of megabytes and numbers beyond every integer type, where the readers take them on
+// trust: the scene's path (opened, and named in messages) and a ray's id and kind (named when
+// compare-trees says where two trees part). Each message stays short and names its place.
+TEST_F(hostile_trees, long_strings_and_huge_numbers_make_short_messages) {
+  auto replaced = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string t = text;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+    return write(dir + "/" + name, t);
+  };
+  const std::string huge(5 << 20, 'k');
+  const auto scene_at = text.find("\"scene\": \"");
+  ASSERT_NE(scene_at, std::string::npos);
+  const auto scene_end = text.find('"', scene_at + 10);
+  const std::string long_scene =
+      replaced("long-scene.json", text.substr(scene_at, scene_end + 1 - scene_at),
+               "\"scene\": \"" + huge + "\"");
+  if (test::inspector_built()) {
+    const auto r = test::run_command(test::inspect_program() + " " + long_scene + " --export-vtp " +
+                                     dir + "/vtp");
+    EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 500);
+    EXPECT_LT(r.output.size(), 2000u) << r.output.substr(0, 500);
+    EXPECT_NE(r.output.find("at /scene: expected a file name of at most"), std::string::npos)
+        << r.output.substr(0, 500);
+  }
+  // The student's tree parts from the engine's at ray 0, whose kind and id are the odd ones.
+  const std::string odd = replaced("odd-ray.json", "\"id\":0,", "\"id\":-9223372036854775809,");
+  std::ifstream in(odd);
+  std::string t(std::istreambuf_iterator<char>(in), {});
+  const auto kind = t.find("\"kind\":\"primary\"");
+  ASSERT_NE(kind, std::string::npos);
+  t.replace(kind, 16, "\"kind\":\"" + huge + "\"");
+  write(odd, t);
+  const auto s =
+      test::run_command(test::bin_path("raystep-student") + " compare-trees " + odd + " " + good);
+  EXPECT_EQ(s.exit_code, 1) << s.output.substr(0, 500);  // they part: not an error
+  EXPECT_LT(s.output.size(), 2000u) << s.output.substr(0, 500);
+  EXPECT_NE(s.output.find("ray trees part at ray 0"), std::string::npos) << s.output.substr(0, 500);
+  EXPECT_EQ(s.output.find("json.exception"), std::string::npos) << s.output.substr(0, 500);
+}
+
 // Not files at all: a device that never ends is refused by what it is, before any byte is read.
 TEST(hostile_trees_files, a_device_as_a_tree_is_refused_at_once) {
   if (test::inspector_built()) {
