@@ -206,6 +206,12 @@ const std::vector<LiveKey>& live_key_table() {
   return table;
 }
 
+std::vector<std::string> live_key_names() {
+  std::vector<std::string> names;
+  for (const LiveKey& b : live_key_table()) names.insert(names.end(), b.keys.begin(), b.keys.end());
+  return names;
+}
+
 std::string LiveWindow::Impl::help_string() {
   std::string s =
       "raystep-inspect --live: keys and mouse\n"

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "common_options.hpp"
+#include "core/did_you_mean.hpp"
 #include "core/error.hpp"
 #include "core/output_target.hpp"
 #include "core/whole_number.hpp"
@@ -28,6 +29,27 @@ std::pair<double, double> point_of(const std::string& text) {
                      "\"" + text + "\"");
   }
   return {a, b};
+}
+
+// --press and --burst: keys of the table, so that a typo is an error, not a key that does nothing.
+void check_key(const std::string& option, const std::string& key) {
+  static const std::vector<std::string> names = live_key_names();
+  if (std::find(names.begin(), names.end(), key) != names.end()) return;
+  const auto meant = did_you_mean(key, names);
+  throw InputError("command line", option,
+                   "an X key name of the live window's keys (docs/live.md#keys)",
+                   "\"" + key + "\"" + (meant ? "; did you mean " + *meant + "?" : ""));
+}
+
+// --burst's "KEY,KEY,...".
+std::vector<std::string> split_keys(const std::string& text) {
+  std::vector<std::string> keys;
+  for (size_t at = 0; at <= text.size();) {
+    const size_t comma = std::min(text.find(',', at), text.size());
+    keys.push_back(text.substr(at, comma - at));
+    at = comma + 1;
+  }
+  return keys;
 }
 
 // --drag X,Y,DY: where the drag starts and how far it goes down (negative: up), window pixels.
@@ -62,11 +84,14 @@ int run_live(const LiveArgs& a) {
   }
   RenderOptions options;
   if (!a.stage.empty()) options.stage = *parse_stage(a.stage);  // one_of has checked it
-  for (const LiveStep& s : a.steps)
-    if (s.kind == LiveStep::click)
-      point_of(s.value);
-    else if (s.kind == LiveStep::drag)
-      drag_of(s.value);
+  for (const LiveStep& s : a.steps) {
+    if (s.kind == LiveStep::press) check_key("--press", s.value);
+    if (s.kind == LiveStep::burst) {
+      for (const auto& k : split_keys(s.value)) check_key("--burst", k);
+    }
+    if (s.kind == LiveStep::click) point_of(s.value);
+    if (s.kind == LiveStep::drag) drag_of(s.value);
+  }
   SceneDescription description = load_scene_description(a.scene);
   std::vector<RunFile> inputs;
   for (const RunFile& f : cli::input_files(description)) inputs.push_back(f);
@@ -100,16 +125,9 @@ int run_live(const LiveArgs& a) {
       case LiveStep::press:
         window.press(s.value);
         break;
-      case LiveStep::burst: {
-        std::vector<std::string> keys;
-        for (size_t at = 0; at <= s.value.size();) {
-          const size_t comma = std::min(s.value.find(',', at), s.value.size());
-          keys.push_back(s.value.substr(at, comma - at));
-          at = comma + 1;
-        }
-        std::cout << window.burst(keys) << std::endl;
+      case LiveStep::burst:
+        std::cout << window.burst(split_keys(s.value)) << std::endl;
         break;
-      }
       case LiveStep::click: {
         const auto [x, y] = point_of(s.value);
         window.click(x, y);  // prints its line and the tree's panel

@@ -17,6 +17,9 @@ struct LiveWindowOptions {
   bool offscreen = false;
 };
 
+// Every X key name the live window answers, from its key table (live_keys.cpp).
+std::vector<std::string> live_key_names();
+
 class LiveWindow {
  public:
   LiveWindow(LiveSession& session, const LiveWindowOptions& options);
