@@ -9,6 +9,7 @@
 #include "core/output_target.hpp"
 #include "render/options.hpp"
 #include "scene/description.hpp"
+#include "scene/run_files.hpp"
 #include "scene/scene.hpp"
 #include "scene_moves.hpp"
 
@@ -44,15 +45,10 @@ SceneDescription load_and_move(const CommonOptions& o);
 // so `x < min || x > max` never holds for it, and a NaN move would be saved as `null`.
 CLI::Validator finite_range(double min, double max);
 
-// The files the run reads: the scene file and every mesh and texture it names, resolved as
-// build_scene resolves them. No output may be one of them (check_output_target).
-// Among them, when an object takes its materials from its mesh file, the material libraries
-// and textures that file names (scene/mesh_named_files.hpp).
-std::vector<RunFile> input_files(const SceneDescription& d);
-// Every texture the built scene read, whichever file named it (a binary mesh format's own
-// references are not scanned): for the check made again once the scene is built, before
-// anything is rendered or traced.
-std::vector<RunFile> textures_read(const Scene& scene);
+// The files the run reads, which no output may be (check_output_target): the engine's
+// (scene/run_files.hpp), also the live mode's.
+using raystep::input_files;
+using raystep::textures_read;
 
 // How much memory the run may have, for out-of-memory messages: "the 1.4 GiB limit of
 // ulimit -v" when the process has one, else "the memory of this machine".

@@ -19,15 +19,14 @@ target_include_directories(raystep_inspect_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(raystep_inspect_lib PUBLIC raystep::engine ${VTK_LIBRARIES} PRIVATE nlohmann_json::nlohmann_json)
 vtk_module_autoinit(TARGETS raystep_inspect_lib MODULES ${VTK_LIBRARIES})
 
-# The live window (--live, docs/live.md): its own folder, in the program only, since it uses
-# raystep_cli's list of a scene's files (the outputs' check) and starts the program again to show
-# a pixel's tree.
+# The live window (--live, docs/live.md): its own folder, in the program only, since it starts
+# the program again to show a pixel's tree.
 file(GLOB live_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/live/*.cpp)
 add_executable(raystep-inspect main.cpp display.cpp ${live_sources})
 # The live mode's scene menu finds the lessons here when run from another folder.
 target_compile_definitions(raystep-inspect PRIVATE RAYSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# raystep_cli for its parse-error messages (cli/command_line_errors.hpp) and the scene's list of
-# files (cli/common_options.hpp): the linker takes only the objects used from the static library.
+# raystep_cli for its parse-error messages (cli/command_line_errors.hpp): the linker takes only
+# the objects used from the static library.
 target_link_libraries(raystep-inspect PRIVATE raystep_inspect_lib raystep_cli CLI11::CLI11 X11::X11)
 vtk_module_autoinit(TARGETS raystep-inspect MODULES ${VTK_LIBRARIES})
 

@@ -7,13 +7,13 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "common_options.hpp"
 #include "core/did_you_mean.hpp"
 #include "core/error.hpp"
 #include "core/output_target.hpp"
 #include "core/whole_number.hpp"
 #include "display.hpp"
 #include "live/live_window.hpp"
+#include "scene/run_files.hpp"
 #include "scene/scene_json.hpp"
 
 namespace raystep::inspect {
@@ -94,7 +94,7 @@ int run_live(const LiveArgs& a) {
   }
   SceneDescription description = load_scene_description(a.scene);
   std::vector<RunFile> inputs;
-  for (const RunFile& f : cli::input_files(description)) inputs.push_back(f);
+  for (const RunFile& f : input_files(description)) inputs.push_back(f);
   for (const LiveStep& s : a.steps) {
     if (s.kind == LiveStep::save_scene) check_output_target("--save-scene", s.value, inputs);
     if (s.kind == LiveStep::save_image || s.kind == LiveStep::screenshot) {

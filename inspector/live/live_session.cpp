@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "accel/factory.hpp"
-#include "common_options.hpp"
 #include "core/error.hpp"
 #include "core/output_target.hpp"
 #include "scene/limits.hpp"
+#include "scene/run_files.hpp"
 #include "scene/scene_json.hpp"
 
 namespace raystep::inspect {
@@ -152,7 +152,7 @@ bool LiveSession::scale_triangles(int by) {
 
 void LiveSession::save_scene(const std::string& option, const std::string& path) const {
   std::vector<RunFile> inputs;
-  for (const RunFile& f : cli::input_files(description()))
+  for (const RunFile& f : input_files(description()))
     if (!f.path.empty()) inputs.push_back(f);
   check_output_target(option, path, inputs);
   save_scene_description(path, description());
@@ -161,7 +161,7 @@ void LiveSession::save_scene(const std::string& option, const std::string& path)
 void LiveSession::save_image(const std::string& option, const std::string& path,
                              const Image& image) const {
   std::vector<RunFile> inputs;
-  for (const RunFile& f : cli::input_files(description()))
+  for (const RunFile& f : input_files(description()))
     if (!f.path.empty()) inputs.push_back(f);
   check_output_target(option, path, inputs);
   if (!can_write_image(path)) {
