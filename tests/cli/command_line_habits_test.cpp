@@ -96,7 +96,8 @@ TEST(command_line_habits, the_inspector_reads_its_mistakes_the_same_way) {
   if (!std::filesystem::exists(test::bin_path("raystep-inspect"))) GTEST_SKIP() << "not built";
   const std::string inspect = shell_quote(test::bin_path("raystep-inspect"));
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {inspect, "error: command line: at tree: expected a tree file, found none"},
+      {inspect,
+       "error: command line: at TREE.json: expected a ray-tree file (or --live SCENE), found none"},
       {inspect + " t.json --veiw top", "at --veiw: expected an option of raystep-inspect"},
       {inspect + " t.json --veiw top", "did you mean --view?"},
       {inspect + " t.json --view tpo",
