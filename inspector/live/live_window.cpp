@@ -6,11 +6,9 @@
 #include <vtkCommand.h>
 #include <vtkInteractorStyle.h>
 #include <vtkObjectFactory.h>
-#include <vtkPNGWriter.h>
 #include <vtkPolyDataMapper2D.h>
 #include <vtkProperty2D.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +22,7 @@
 #include "core/temp_file.hpp"
 #include "core/transfer_curve.hpp"
 #include "live/live_window_impl.hpp"
+#include "window_png.hpp"
 
 namespace raystep::inspect {
 
@@ -332,20 +331,7 @@ void LiveWindow::Impl::drag(int steps) {
 void LiveWindow::Impl::write_png(const std::string& path) {
   layout();
   update_texts();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  TempFile file(path);  // renamed when complete: a failed write leaves nothing behind
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.path().c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(file.path()))
-    throw InputError(path, "", "a PNG file that can be written", "an error while writing it");
-  file.commit();
+  write_window_png(window, path);
 }
 
 void LiveWindow::Impl::save_image_now(const std::string& option, const std::string& path) {

@@ -108,12 +108,17 @@ TEST(LiveLoop, KeysAClickEscAndQuitArriveThroughTheEventLoop) {
       [&] { return (w = find_window(d, DefaultRootWindow(d), "raystep-inspect --live")) != 0; },
       30s);
   ASSERT_NE(w, 0u) << text_of(out);
-  std::this_thread::sleep_for(500ms);  // the window mapped and its loop running
-
-  send_key(d, w, "Right");
-  send_key(d, w, "F2");
+  // An event sent before the window has asked for its kind is dropped, and how soon it asks
+  // depends on the machine's load: so the first keys are sent again until they arrive.
   const std::string saved = dir + "/raystep-live-1.json";
-  ASSERT_TRUE(wait_for([&] { return fs::exists(saved); }, 30s)) << text_of(out);
+  bool arrived = false;
+  for (int attempt = 0; attempt < 10 && !arrived; ++attempt) {
+    std::this_thread::sleep_for(500ms);
+    send_key(d, w, "Right");
+    send_key(d, w, "F2");
+    arrived = wait_for([&] { return fs::exists(saved); }, 3s);
+  }
+  ASSERT_TRUE(arrived) << text_of(out);
   nlohmann::json moved;
   std::ifstream(saved) >> moved;
   EXPECT_FALSE(moved["camera"].contains("look_at")) << moved["camera"].dump();  // turned
