@@ -826,25 +826,9 @@ TEST(InspectCommand, TheKeyHelpAndTheDocsListTheSameKeys) {
   const auto r =
       inspect_run(sh_quote(k.tree) + " --no-image --size 640x400 --print-panel --press h");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // The help's key rows: after the empty line that ends the mouse lines, each row's label is
-  // what comes before the first run of two spaces; a row that starts with spaces carries on.
   const std::string help = r.output.substr(r.output.find("--- help\n"));
-  std::set<std::string> in_help;
-  std::istringstream lines(help.substr(help.rfind("\n\n") + 2));
-  for (std::string line; std::getline(lines, line);) {
-    if (line.empty() || line[0] == ' ') continue;
-    in_help.insert(line.substr(0, line.find("  ")));
-  }
-  // docs/inspector.md's key table: the rows whose first cell is one `code` span.
-  std::ifstream docs(source_path("docs/inspector.md"));
-  std::set<std::string> in_docs;
-  const std::regex row("^\\| `([^`]+)` \\|");
-  bool in_keys = false;
-  for (std::string line; std::getline(docs, line);) {
-    if (line.rfind("## ", 0) == 0) in_keys = line == "## Mouse and keys";
-    std::smatch m;
-    if (in_keys && std::regex_search(line, m, row)) in_docs.insert(m[1]);
-  }
+  const auto in_help = test::keys_in_help(r.output);
+  const auto in_docs = test::keys_in_docs("docs/inspector.md", "## Mouse and keys");
   EXPECT_GE(in_help.size(), 20u) << help;
   EXPECT_EQ(in_help, in_docs) << help;
 }

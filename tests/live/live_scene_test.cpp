@@ -15,6 +15,7 @@
 #include "scene/build.hpp"
 #include "scene/moves.hpp"
 #include "scene/scene_json.hpp"
+#include "support/images.hpp"
 #include "support/paths.hpp"
 
 namespace raystep {
@@ -45,18 +46,6 @@ Image render_fresh(const SceneDescription& d, const RenderOptions& o) {
   const auto accel = make_accelerator(scene, o);
   const TextureSampler textures(scene, o.texture_filter);
   return render_image(scene, *accel, o, textures);
-}
-
-int64_t pixels_not_identical(const Image& a, const Image& b) {
-  if (a.width() != b.width() || a.height() != b.height()) return -1;
-  int64_t differ = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width(); ++x) {
-      const Color p = a.at(x, y), q = b.at(x, y);
-      differ += std::memcmp(&p, &q, sizeof p) != 0;
-    }
-  }
-  return differ;
 }
 
 class live_scene : public ::testing::Test {
@@ -91,7 +80,7 @@ TEST_F(live_scene, camera_presses_equal_the_summed_flags_and_rebuild_no_accelera
   EXPECT_EQ(live.description().camera.position, d.camera.position);
   EXPECT_EQ(live.description().camera.direction, d.camera.direction);
   EXPECT_EQ(live.description().camera.up, d.camera.up);
-  EXPECT_EQ(pixels_not_identical(render_live(live), render_fresh(d, live.options())), 0);
+  EXPECT_EQ(test::count_different(render_live(live), render_fresh(d, live.options())), 0);
 }
 
 TEST_F(live_scene, object_presses_are_one_transform_step_and_refit_the_bvh) {
@@ -124,7 +113,7 @@ TEST_F(live_scene, object_presses_are_one_transform_step_and_refit_the_bvh) {
   lift.translate = {0, steps.distance, 0};
   apply_moves(turn, d);
   apply_moves(lift, d);
-  EXPECT_EQ(pixels_not_identical(render_live(live), render_fresh(d, live.options())), 0);
+  EXPECT_EQ(test::count_different(render_live(live), render_fresh(d, live.options())), 0);
 }
 
 TEST_F(live_scene, a_light_edit_changes_the_image_and_rebuilds_nothing) {
@@ -138,8 +127,8 @@ TEST_F(live_scene, a_light_edit_changes_the_image_and_rebuilds_nothing) {
   EXPECT_EQ(live.builds().accelerators, 1);
   EXPECT_EQ(live.scene().lights[0].intensity, Color(0.3));
   const Image after = render_live(live);
-  EXPECT_GT(pixels_not_identical(before, after), 64 * 48 / 4);
-  EXPECT_EQ(pixels_not_identical(after, render_fresh(live.description(), live.options())), 0);
+  EXPECT_GT(test::count_different(before, after), 64 * 48 / 4);
+  EXPECT_EQ(test::count_different(after, render_fresh(live.description(), live.options())), 0);
 }
 
 TEST_F(live_scene, lights_are_added_at_the_origin_with_intensity_one_and_deleted) {
@@ -207,7 +196,7 @@ TEST_F(live_scene, the_saved_scene_renders_the_same_image) {
   const std::string path = test::output_dir("live_scene_save") + "/saved.json";
   save_scene_description(path, live.description());
   const SceneDescription reloaded = load_scene_description(path);
-  EXPECT_EQ(pixels_not_identical(render_live(live), render_fresh(reloaded, live.options())), 0);
+  EXPECT_EQ(test::count_different(render_live(live), render_fresh(reloaded, live.options())), 0);
 }
 
 TEST_F(live_scene, an_unknown_object_changes_nothing_and_a_refused_scene_keeps_the_last) {
@@ -223,7 +212,7 @@ TEST_F(live_scene, an_unknown_object_changes_nothing_and_a_refused_scene_keeps_t
   live.changed(LiveScene::Change::objects);
   EXPECT_THROW(live.prepare(), InputError);
   EXPECT_EQ(live.scene().triangles.size(), triangles);  // the last good scene, still usable
-  EXPECT_EQ(pixels_not_identical(render_live(live), render_live(live)), 0);
+  EXPECT_EQ(test::count_different(render_live(live), render_live(live)), 0);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
 #include "scene/scene_json.hpp"
+#include "support/images.hpp"
 #include "support/paths.hpp"
 
 namespace raystep {
@@ -26,19 +27,6 @@ Scene showcase(int width, int height) {
   d.camera.width = width;
   d.camera.height = height;
   return build_scene(d);
-}
-
-// Bit for bit: the doubles' bytes, so that even -0 against 0 would count.
-int64_t pixels_not_identical(const Image& a, const Image& b) {
-  if (a.width() != b.width() || a.height() != b.height()) return -1;
-  int64_t differ = 0;
-  for (int y = 0; y < a.height(); ++y) {
-    for (int x = 0; x < a.width(); ++x) {
-      const Color p = a.at(x, y), q = b.at(x, y);
-      differ += std::memcmp(&p, &q, sizeof p) != 0;
-    }
-  }
-  return differ;
 }
 
 struct Passes {
@@ -100,7 +88,7 @@ TEST(progressive, the_last_pass_is_render_image_bit_for_bit_at_every_stage) {
     const Passes p = render_in_passes(s, o);
     ASSERT_TRUE(p.finished);
     ASSERT_EQ(p.images.size(), kProgressiveBlocks.size());
-    EXPECT_EQ(pixels_not_identical(p.images.back(), render_whole(s, o)), 0);
+    EXPECT_EQ(test::count_different(p.images.back(), render_whole(s, o)), 0);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "render/renderer.hpp"
 #include "scene/build.hpp"
@@ -30,9 +31,14 @@ ImageDifference compare_images(const Image& a, const Image& b, double tolerance,
 }
 
 int count_different(const Image& a, const Image& b) {
+  if (a.width() != b.width() || a.height() != b.height()) return -1;
   int n = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) n += a.at(x, y) != b.at(x, y);
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) {
+      const Color p = a.at(x, y), q = b.at(x, y);
+      n += std::memcmp(&p, &q, sizeof p) != 0;
+    }
+  }
   return n;
 }
 

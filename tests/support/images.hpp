@@ -18,7 +18,8 @@ struct ImageDifference {
 ImageDifference compare_images(const Image& a, const Image& b, double tolerance,
                                const std::string& diff_path);
 
-// How many pixels differ at all (exact comparison, for "equal pixel for pixel" checks).
+// How many pixels differ at all, bit for bit (their floats' bytes, so that even -0 against 0
+// counts), for "equal pixel for pixel" checks; -1 when the sizes differ.
 int count_different(const Image& a, const Image& b);
 
 // Loads, builds and renders a scene file (path relative to the repository).
