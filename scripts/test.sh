@@ -5,5 +5,7 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
 # Inspector tests need an X display; Debian's VTK has no off-screen backend, so the whole
-# suite runs under a virtual one.
-xvfb-run -a ctest --preset default -j2
+# suite runs under a virtual one. -noreset: an X server resets itself whenever its last client
+# leaves, and a test that connects just then is refused ("DISPLAY is unusable"); with hundreds
+# of windowed tests coming and going, that happened once in a CI run.
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --preset default -j2
